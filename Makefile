@@ -1,0 +1,32 @@
+# Two commands set up and run everything on a fresh machine (see README.md):
+#   make dashboard   serve the app at http://localhost:8866
+#   make test        run the whole test suite (installs Debian's chromium if missing)
+# Both create and fill .venv on first use.
+
+PYTHON ?= python3
+VENV ?= .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+.PHONY: dashboard test report chromium clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e ".[app,test]"
+	touch $(STAMP)
+
+dashboard: $(STAMP)
+	$(PY) -m vdm report
+
+report: $(STAMP)
+	$(PY) -m vdm report
+
+chromium:
+	@command -v chromium >/dev/null 2>&1 || (apt-get update && apt-get install -y chromium)
+
+test: $(STAMP) chromium
+	$(PY) -m pytest
+
+clean:
+	rm -rf $(VENV)

@@ -1,0 +1,221 @@
+"""Frequency response to a sinusoidal road input (the paper's "FRC" screen, Fig. 6).
+
+For a road input ``u(t) = Re(U e^{i omega t})`` the steady state of
+``M q'' + C q' + K q = K_u u`` (see :mod:`vdm.model`) is ``q = Re(Q e^{i omega t})``
+with::
+
+    (K - omega^2 M + i omega C) Q = K_u U
+
+solved for every frequency at once (a batched linear solve, no Python loop).
+Every output ``y = C_q q + C_v q' + D u`` (see :mod:`vdm.outputs`) then has
+``Y = (C_q + i omega C_v) Q + D U``; velocity and acceleration multiply by
+``i omega`` and ``-omega^2``.
+
+Excitations ``U = [U_front, U_rear]`` (unit amplitude, metres of road):
+
+- ``"in_phase"``: ``[1, 1]``, the paper's FRC input, the same sine under both axles;
+- ``"anti_phase"``: ``[1, -1]``;
+- ``"front"``: ``[1, 0]``; ``"rear"``: ``[0, 1]``;
+- ``"road"``: ``[1, exp(-i omega L / V)]``, the rear tyre meets the front tyre's
+  road ``L / V`` later (eq. 9), ``L`` the wheelbase [m], ``V`` the speed [m/s].
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import scipy.signal
+
+from .model import matrices
+from .outputs import OUTPUT_NAMES, check_output, check_quantity, output_map
+from .parameters import Vehicle
+
+__all__ = ["EXCITATIONS", "FrequencyResponse", "frequency_response", "amplitude", "phase_deg"]
+
+#: The excitations :func:`frequency_response` accepts.
+EXCITATIONS = ("in_phase", "anti_phase", "front", "rear", "road")
+
+
+def check_speed(speed) -> float:
+    """Return ``speed`` [m/s] as a float, or raise ``ValueError`` unless finite and > 0."""
+    if isinstance(speed, bool) or not isinstance(speed, (int, float, np.floating, np.integer)):
+        raise ValueError(f"speed must be a finite number > 0 m/s, got {speed!r}")
+    if not np.isfinite(speed) or speed <= 0:
+        raise ValueError(f"speed must be a finite number > 0 m/s, got {speed!r}")
+    return float(speed)
+
+
+def check_frequencies(frequency_hz) -> np.ndarray:
+    """Return ``frequency_hz`` as a 1-D float array, or raise ``ValueError``."""
+    try:
+        frequencies = np.array(frequency_hz, dtype=float, ndmin=1)  # a copy: made read-only below
+    except (TypeError, ValueError):
+        raise ValueError(f"frequency_hz must be numbers [Hz], got {frequency_hz!r}") from None
+    if frequencies.ndim != 1:
+        raise ValueError(f"frequency_hz must be a 1-D array, got shape {frequencies.shape}")
+    bad = ~np.isfinite(frequencies) | (frequencies < 0)
+    if np.any(bad):
+        raise ValueError(
+            f"frequency_hz must be finite and >= 0 Hz; got {frequencies[bad][0]!r} "
+            f"at index {int(np.flatnonzero(bad)[0])}"
+        )
+    return frequencies
+
+
+def excitation_vector(excitation: str, omega: np.ndarray, wheelbase: float, speed=None) -> np.ndarray:
+    """Road input amplitudes ``[U_front, U_rear]`` per frequency, shape (n, 2)."""
+    if excitation not in EXCITATIONS:
+        raise ValueError(f"unknown excitation {excitation!r}; allowed: {', '.join(EXCITATIONS)}")
+    ones = np.ones_like(omega, dtype=complex)
+    if excitation == "road":
+        if speed is None:
+            raise ValueError("excitation='road' needs speed, a finite number > 0 m/s")
+        delay = wheelbase / check_speed(speed)  # eq. (9)
+        return np.column_stack([ones, np.exp(-1j * omega * delay)])
+    if speed is not None:
+        check_speed(speed)
+    front, rear = {"in_phase": (1, 1), "anti_phase": (1, -1), "front": (1, 0), "rear": (0, 1)}[excitation]
+    return np.column_stack([front * ones, rear * ones])
+
+
+def transfer_per_input(vehicle: Vehicle, omega: np.ndarray) -> np.ndarray:
+    """Complex gain of every output to each road input, shape (n_freq, n_outputs, 2).
+
+    Entry ``[j, i, 0]`` is output ``OUTPUT_NAMES[i]`` per metre of front road input
+    at ``omega[j]`` [rad/s]; ``[..., 1]`` the same for the rear input.
+    """
+    mats = matrices(vehicle)
+    outputs = output_map(vehicle)
+    i_omega = 1j * omega[:, None, None]
+    dynamic_stiffness = mats.stiffness - (omega**2)[:, None, None] * mats.mass + i_omega * mats.damping
+    coordinates = np.linalg.solve(dynamic_stiffness, np.broadcast_to(mats.input_stiffness, (omega.size, 4, 2)))
+    gains = (outputs.position + i_omega * outputs.velocity) @ coordinates
+    return gains + outputs.road
+
+
+@dataclasses.dataclass(frozen=True)
+class FrequencyResponse:
+    """Complex steady-state response to a unit-amplitude sinusoidal road input.
+
+    Attributes
+    ----------
+    frequency_hz : ndarray, shape (n,)
+        Frequencies [Hz].
+    excitation : str
+        One of :data:`EXCITATIONS`.
+    speed : float or None
+        Vehicle speed [m/s] for ``"road"``; otherwise None.
+    per_input : ndarray, shape (n, n_outputs, 2), complex
+        Gain of each output (order of :data:`~vdm.outputs.OUTPUT_NAMES`) to the
+        front and rear road inputs separately [output unit per m of road].
+    input_amplitude : ndarray, shape (n, 2), complex
+        The excitation's ``[U_front, U_rear]`` [m].
+    """
+
+    frequency_hz: np.ndarray
+    excitation: str
+    speed: float | None
+    per_input: np.ndarray
+    input_amplitude: np.ndarray
+
+    @property
+    def omega(self) -> np.ndarray:
+        """Angular frequency ``2 pi f`` [rad/s]."""
+        return 2 * np.pi * self.frequency_hz
+
+    def get(self, name: str, quantity: str = "displacement") -> np.ndarray:
+        """Complex response of one output to the excitation.
+
+        Parameters
+        ----------
+        name : str
+            An output of :data:`~vdm.outputs.OUTPUT_NAMES` (``"body"``, ``"pitch"``, ...).
+        quantity : {"displacement", "velocity", "acceleration"}
+            Derivative order; forces accept only ``"displacement"``.
+
+        Returns
+        -------
+        ndarray, shape (n,), complex
+            Per metre of road amplitude: m/m (or rad/m for pitch), times
+            ``(i omega)^p`` for velocity (p=1, [1/s]) and acceleration (p=2, [1/s^2]);
+            forces in N per m.
+        """
+        check_output(name)
+        check_quantity(name, quantity)
+        index = OUTPUT_NAMES.index(name)
+        response = np.sum(self.per_input[:, index, :] * self.input_amplitude, axis=1)
+        order = ("displacement", "velocity", "acceleration").index(quantity)
+        return response * (1j * self.omega) ** order
+
+    def amplitude(self, name: str, quantity: str = "displacement", db: bool = False) -> np.ndarray:
+        """``|get(name, quantity)|``, linear or in dB (``20 log10``, 0 dB = 1 unit per m)."""
+        return amplitude(self.get(name, quantity), db=db)
+
+    def phase_deg(self, name: str, quantity: str = "displacement") -> np.ndarray:
+        """Unwrapped phase of ``get(name, quantity)`` relative to the front input [deg]."""
+        return phase_deg(self.get(name, quantity))
+
+    def peaks(self, name: str, quantity: str = "displacement") -> np.ndarray:
+        """Frequencies [Hz] of the local maxima of the amplitude, sorted.
+
+        Found with :func:`scipy.signal.find_peaks` on the linear amplitude;
+        a maximum at an end of the frequency grid is not a resonance and is
+        left out.
+        """
+        indices, _ = scipy.signal.find_peaks(self.amplitude(name, quantity))
+        return self.frequency_hz[indices]
+
+
+def amplitude(response: np.ndarray, db: bool = False) -> np.ndarray:
+    """Amplitude of a complex response: ``|H|`` or ``20 log10 |H|`` [dB]."""
+    magnitude = np.abs(response)
+    if not db:
+        return magnitude
+    with np.errstate(divide="ignore"):
+        return 20.0 * np.log10(magnitude)
+
+
+def phase_deg(response: np.ndarray) -> np.ndarray:
+    """Unwrapped phase of a complex response along its last axis [deg]."""
+    return np.degrees(np.unwrap(np.angle(response)))
+
+
+def frequency_response(vehicle: Vehicle, frequency_hz, excitation: str = "in_phase", speed=None) -> FrequencyResponse:
+    """Steady-state response of every output to a unit sinusoidal road input.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The design.
+    frequency_hz : array_like
+        Frequencies [Hz], finite and >= 0.
+    excitation : str, optional
+        One of :data:`EXCITATIONS`; ``"in_phase"`` (the paper's FRC) by default.
+    speed : float, optional
+        Vehicle speed [m/s], finite and > 0; required for ``"road"`` (rear input
+        delayed by wheelbase / speed, eq. 9).
+
+    Returns
+    -------
+    FrequencyResponse
+        Use ``.get(name, quantity)`` for a complex response.
+
+    Raises
+    ------
+    ValueError
+        Bad frequencies, unknown excitation, missing or bad ``speed``.
+    """
+    frequencies = check_frequencies(frequency_hz)
+    omega = 2 * np.pi * frequencies
+    inputs = excitation_vector(excitation, omega, vehicle.wheelbase, speed)
+    per_input = transfer_per_input(vehicle, omega)
+    for array in (frequencies, per_input, inputs):
+        array.setflags(write=False)
+    return FrequencyResponse(
+        frequency_hz=frequencies,
+        excitation=excitation,
+        speed=None if speed is None else float(speed),
+        per_input=per_input,
+        input_amplitude=inputs,
+    )

@@ -1,0 +1,127 @@
+"""Equations of motion of the 4-DOF pitch-plane model, built once as matrices.
+
+Coordinates ``q = [y_v, theta, y_rd, y_rt]``:
+
+- ``y_v``  body bounce at the centre of gravity [m], up positive;
+- ``theta`` body pitch [rad], nose up positive (small angles, eq. 1-2);
+- ``y_rd``, ``y_rt`` front and rear wheel (unsprung) displacement [m], up positive.
+
+Inputs ``u = [y_pd, y_pt]``: road elevation under the front and rear tyre [m].
+All displacements are measured from static equilibrium on a level road.
+
+Derivation (our own, from the free-body diagrams of Fig. 1-2). The body
+points above the axles move as (eq. 1, 2, small angles)::
+
+    y_sd = y_v + l_d theta,      y_st = y_v - l_t theta
+
+Each suspension is a spring and damper between body point and wheel; it
+pulls on the body with ``-F_sd`` where ``F_sd = k_sd (y_sd - y_rd) + c_sd
+(y_sd' - y_rd')`` (eq. 12) and likewise at the rear (eq. 13). Each tyre is a
+spring between wheel and road, force ``k_d (y_rd - y_pd)`` (eq. 10, 11).
+Then::
+
+    m_v y_v''   = -F_sd - F_st                                  (eq. 5)
+    J_v theta'' = -l_d F_sd + l_t F_st                          (eq. 6)
+    m_d y_rd''  =  F_sd - k_d (y_rd - y_pd)                     (eq. 7)
+    m_t y_rt''  =  F_st - k_t (y_rt - y_pt)                     (eq. 8)
+
+Note: the paper prints eq. (5) and (6) with a term ``k_u (y_u - y_n)`` (and
+``c_u``); from Fig. 1 and the symmetry with the front terms this can only be
+the rear suspension force ``k_st (y_st - y_rt) + c_st (y_st' - y_rt')``, which
+is what we use. Collected as ``M q'' + C q' + K q = K_u u``. The paper's
+per-axle ``k_sd, c_sd, m_d, k_d`` are the per-wheel values of :class:`~vdm.Axle`
+times its number of wheels.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from .parameters import Vehicle
+
+__all__ = ["Matrices", "matrices", "DOF_NAMES"]
+
+#: Names of the four coordinates, in the order of ``q``.
+DOF_NAMES = ("body", "pitch", "front_wheel", "rear_wheel")
+
+
+def _readonly(array: np.ndarray) -> np.ndarray:
+    array = np.asarray(array)
+    array.setflags(write=False)
+    return array
+
+
+@dataclasses.dataclass(frozen=True)
+class Matrices:
+    """Second-order and state-space matrices of one vehicle (SI units).
+
+    Attributes
+    ----------
+    mass : ndarray, shape (4, 4)
+        ``M`` [kg, kg m^2 on the pitch row].
+    damping : ndarray, shape (4, 4)
+        ``C`` [N s/m, N m s on the pitch row].
+    stiffness : ndarray, shape (4, 4)
+        ``K`` [N/m, N m on the pitch row].
+    input_stiffness : ndarray, shape (4, 2)
+        ``K_u``: generalised force per metre of road input ``[y_pd, y_pt]``.
+    state : ndarray, shape (8, 8)
+        ``A`` of ``x' = A x + B u`` with ``x = [q, q']``.
+    input : ndarray, shape (8, 2)
+        ``B`` of the state-space form.
+    """
+
+    mass: np.ndarray
+    damping: np.ndarray
+    stiffness: np.ndarray
+    input_stiffness: np.ndarray
+    state: np.ndarray
+    input: np.ndarray
+
+
+def _suspension_matrix(front: float, rear: float, l_d: float, l_t: float) -> np.ndarray:
+    """Body-wheel coupling of two suspension elements (springs or dampers).
+
+    ``front`` and ``rear`` are per-axle rates (N/m or N s/m). Rows are the
+    eq. (5)-(8) balances, columns the coordinates ``[y_v, theta, y_rd, y_rt]``.
+    """
+    return np.array(
+        [
+            [front + rear, front * l_d - rear * l_t, -front, -rear],
+            [front * l_d - rear * l_t, front * l_d**2 + rear * l_t**2, -front * l_d, rear * l_t],
+            [-front, -front * l_d, front, 0.0],
+            [-rear, rear * l_t, 0.0, rear],
+        ]
+    )
+
+
+def matrices(vehicle: Vehicle) -> Matrices:
+    """Build ``M``, ``C``, ``K`` and the state-space form of eq. (5)-(8).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The design (SI units, per-wheel values lumped per axle here).
+
+    Returns
+    -------
+    Matrices
+        Read-only arrays; see :class:`Matrices` for units.
+    """
+    front, rear = vehicle.front, vehicle.rear
+    l_d, l_t = front.cg_distance, rear.cg_distance
+    mass = np.diag([vehicle.mass, vehicle.pitch_inertia, front.axle_unsprung_mass, rear.axle_unsprung_mass])
+    damping = _suspension_matrix(front.axle_damping, rear.axle_damping, l_d, l_t)
+    stiffness = _suspension_matrix(front.axle_spring_stiffness, rear.axle_spring_stiffness, l_d, l_t)
+    stiffness[2, 2] += front.axle_tire_stiffness  # tyre springs, eq. (7)-(8)
+    stiffness[3, 3] += rear.axle_tire_stiffness
+    input_stiffness = np.zeros((4, 2))
+    input_stiffness[2, 0] = front.axle_tire_stiffness
+    input_stiffness[3, 1] = rear.axle_tire_stiffness
+
+    inverse_mass = np.diag(1.0 / np.diag(mass))
+    state = np.block([[np.zeros((4, 4)), np.eye(4)], [-inverse_mass @ stiffness, -inverse_mass @ damping]])
+    state_input = np.vstack([np.zeros((4, 2)), inverse_mass @ input_stiffness])
+    return Matrices(*(_readonly(a) for a in (mass, damping, stiffness, input_stiffness, state, state_input)))
