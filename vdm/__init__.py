@@ -6,13 +6,14 @@ behavior on the road". Imports numpy and scipy only; plotting lives in
 ``vdm.plots`` and the app in ``vdm.app`` (extras).
 """
 
-from . import presets
+from . import presets, roads
 from .frequency import EXCITATIONS, FrequencyResponse, amplitude, frequency_response, phase_deg
 from .model import Matrices, matrices
 from .modes import ModalAnalysis, modal_analysis
 from .outputs import OUTPUT_NAMES, QUANTITIES
 from .parameters import Axle, Vehicle
 from .statics import STANDARD_GRAVITY, StaticDeflection, static_deflection
+from .time_response import TimeResponse, simulate, steady_state_response
 
 __version__ = "0.1.0"
 
@@ -20,6 +21,10 @@ __all__ = [
     "Axle",
     "Vehicle",
     "presets",
+    "roads",
+    "TimeResponse",
+    "steady_state_response",
+    "simulate",
     "Matrices",
     "matrices",
     "StaticDeflection",

@@ -79,18 +79,25 @@ def excitation_vector(excitation: str, omega: np.ndarray, wheelbase: float, spee
     return np.column_stack([front * ones, rear * ones])
 
 
+def coordinate_transfer(vehicle: Vehicle, omega: np.ndarray) -> np.ndarray:
+    """Complex gain of ``q = [y_v, theta, y_rd, y_rt]`` to each road input, shape (n, 4, 2).
+
+    Solves ``(K - omega^2 M + i omega C) Q = K_u`` for all ``omega`` [rad/s] at once.
+    """
+    mats = matrices(vehicle)
+    dynamic_stiffness = mats.stiffness - (omega**2)[:, None, None] * mats.mass + 1j * omega[:, None, None] * mats.damping
+    return np.linalg.solve(dynamic_stiffness, np.broadcast_to(mats.input_stiffness, (omega.size, 4, 2)))
+
+
 def transfer_per_input(vehicle: Vehicle, omega: np.ndarray) -> np.ndarray:
     """Complex gain of every output to each road input, shape (n_freq, n_outputs, 2).
 
     Entry ``[j, i, 0]`` is output ``OUTPUT_NAMES[i]`` per metre of front road input
     at ``omega[j]`` [rad/s]; ``[..., 1]`` the same for the rear input.
     """
-    mats = matrices(vehicle)
     outputs = output_map(vehicle)
     i_omega = 1j * omega[:, None, None]
-    dynamic_stiffness = mats.stiffness - (omega**2)[:, None, None] * mats.mass + i_omega * mats.damping
-    coordinates = np.linalg.solve(dynamic_stiffness, np.broadcast_to(mats.input_stiffness, (omega.size, 4, 2)))
-    gains = (outputs.position + i_omega * outputs.velocity) @ coordinates
+    gains = (outputs.position + i_omega * outputs.velocity) @ coordinate_transfer(vehicle, omega)
     return gains + outputs.road
 
 

@@ -1,0 +1,318 @@
+"""Time responses: the paper's steady-state response ("SSR", Fig. 5) and transients.
+
+Two ways to ride a road at constant speed ``V`` [m/s], front axle at distance
+``x = V t`` [m], rear axle ``L / V`` seconds behind (eq. 9, ``L`` the wheelbase):
+
+- :func:`steady_state_response`: the exact periodic response on a
+  :class:`~vdm.roads.HarmonicRoad`, harmonic by harmonic through the frequency
+  response (no transient, no integration).
+- :func:`simulate`: from rest in static equilibrium, on any road, by an exact
+  discretisation of ``x' = A x + B u`` with the road input linear between
+  samples (first-order hold through the matrix exponential).
+
+Displacements in both are measured from static equilibrium on a level road at
+elevation 0, so the two compare directly.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import numbers
+
+import numpy as np
+import scipy.linalg
+import scipy.signal
+
+from .frequency import check_speed, coordinate_transfer
+from .model import matrices
+from .modes import modal_analysis
+from .outputs import OUTPUT_NAMES, QUANTITIES, FORCE_OUTPUTS, OutputMap, check_output, check_quantity, output_map
+from .parameters import Vehicle
+from .roads import HarmonicRoad, Road
+
+__all__ = ["TimeResponse", "OutputStatistics", "steady_state_response", "simulate", "MAX_SAMPLES"]
+
+#: Largest time grid accepted, to keep memory bounded (~300 MB of state at this size).
+MAX_SAMPLES = 2_000_000
+
+#: Default samples per period of the fastest content (highest harmonic or wheel hop).
+DEFAULT_SAMPLES_PER_PERIOD = 20
+
+#: Fewest samples per period of the fastest content accepted (Nyquist is 2).
+MIN_SAMPLES_PER_PERIOD = 4
+
+
+@dataclasses.dataclass(frozen=True)
+class OutputStatistics:
+    """RMS and peak (largest absolute value) of one output, in its unit."""
+
+    rms: float
+    peak: float
+
+
+@dataclasses.dataclass(frozen=True)
+class TimeResponse:
+    """Response of every output along a ride.
+
+    Attributes
+    ----------
+    kind : {"steady_state", "transient"}
+    time : ndarray, shape (n,)
+        Time [s].
+    distance : ndarray, shape (n,)
+        Distance travelled by the front axle, ``V t`` [m].
+    speed : float
+        Vehicle speed [m/s].
+    road_name : str
+        The road's ``name``.
+    coordinates : dict of ndarray
+        ``"q"``, ``"q_dot"``, ``"q_ddot"`` (n, 4) over ``[y_v m, theta rad,
+        y_rd m, y_rt m]`` and their SI rates; ``"u"``, ``"u_dot"``, ``"u_ddot"``
+        (n, 2), road elevation under the front and rear tyre [m] and rates.
+    """
+
+    kind: str
+    time: np.ndarray
+    distance: np.ndarray
+    speed: float
+    road_name: str
+    coordinates: dict
+    _outputs: OutputMap = dataclasses.field(repr=False)
+
+    def get(self, name: str, quantity: str = "displacement") -> np.ndarray:
+        """One output against :attr:`time`.
+
+        Parameters
+        ----------
+        name : str
+            An output of :data:`~vdm.outputs.OUTPUT_NAMES`, including
+            ``"front_road"`` and ``"rear_road"`` (the road under each tyre).
+        quantity : {"displacement", "velocity", "acceleration"}
+            Linear [m, m/s, m/s^2] or angular for pitch [rad, rad/s, rad/s^2];
+            forces [N] accept only ``"displacement"``.
+        """
+        check_output(name)
+        check_quantity(name, quantity)
+        i = self._outputs.index(name)
+        c = self.coordinates
+        position, velocity, road = self._outputs.position[i], self._outputs.velocity[i], self._outputs.road[i]
+        if quantity == "displacement":
+            return c["q"] @ position + c["q_dot"] @ velocity + c["u"] @ road
+        if quantity == "velocity":  # velocity rows are zero for every non-force output
+            return c["q_dot"] @ position + c["u_dot"] @ road
+        return c["q_ddot"] @ position + c["u_ddot"] @ road
+
+    def summary(self, quantity: str = "displacement") -> dict[str, OutputStatistics]:
+        """RMS and peak of every output offered for ``quantity``."""
+        if quantity not in QUANTITIES:
+            check_quantity("body", quantity)
+        names = [n for n in OUTPUT_NAMES if quantity == "displacement" or n not in FORCE_OUTPUTS]
+        stats = {}
+        for name in names:
+            values = self.get(name, quantity)
+            stats[name] = OutputStatistics(rms=float(np.sqrt(np.mean(values**2))), peak=float(np.max(np.abs(values))))
+        return stats
+
+
+def _positive(name: str, value, unit: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value) or value <= 0:
+        raise ValueError(f"{name} must be a finite number > 0 {unit}, got {value!r}")
+    return float(value)
+
+
+def _fastest_frequency(vehicle: Vehicle, road: Road, speed: float) -> float:
+    """Fastest content to resolve [Hz]: the top natural frequency or the road's, ``V / shortest feature``."""
+    fastest = float(modal_analysis(vehicle).natural_frequency_hz.max())
+    if road.shortest_feature:
+        fastest = max(fastest, speed / road.shortest_feature)
+    return fastest
+
+
+def _time_grid(duration: float, step: float) -> np.ndarray:
+    samples = int(math.floor(duration / step + 1e-9)) + 1
+    if samples > MAX_SAMPLES:
+        raise ValueError(
+            f"the time grid would have {samples:,} samples, more than the {MAX_SAMPLES:,} allowed: "
+            f"shorten the duration ({duration:g} s) or lengthen the step ({step:g} s)"
+        )
+    return np.arange(samples) * step
+
+
+def _check_rate(sample_rate: float, fastest: float, what: str) -> None:
+    minimum = MIN_SAMPLES_PER_PERIOD * fastest
+    if sample_rate < minimum:
+        raise ValueError(
+            f"{what} {sample_rate:g} Hz cannot resolve the fastest content ({fastest:.3g} Hz, "
+            f"wheel hop or road): the minimum is {minimum:.4g} Hz ({MIN_SAMPLES_PER_PERIOD} samples per period)"
+        )
+
+
+def _readonly(arrays: dict) -> dict:
+    for a in arrays.values():
+        a.setflags(write=False)
+    return arrays
+
+
+def steady_state_response(vehicle: Vehicle, road: HarmonicRoad, speed: float, duration: float | None = None, sample_rate: float | None = None) -> TimeResponse:
+    """Exact periodic response on a harmonic road at constant speed (the paper's SSR).
+
+    Harmonic ``k`` of the road, ``A_k cos(2 pi n_k x + phi_k)``, reaches the
+    front tyre at temporal frequency ``f_k = n_k V`` [Hz] with complex
+    amplitude ``A_k e^{i phi_k}`` and the rear tyre ``L / V`` later (eq. 9);
+    each passes through the frequency response (:mod:`vdm.frequency`, the
+    ``"road"`` excitation) and the responses add up.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    road : HarmonicRoad
+        :func:`~vdm.roads.gillespie`, :func:`~vdm.roads.iso8608` or :func:`~vdm.roads.sine`.
+    speed : float
+        [m/s], finite and > 0.
+    duration : float, optional
+        [s], > 0; default the time to travel the profile once, ``length / V``.
+    sample_rate : float, optional
+        [Hz]; default 20 samples per period of the fastest of the highest
+        harmonic and the highest natural frequency; at least 4 per period.
+    """
+    if not isinstance(road, HarmonicRoad):
+        raise TypeError(
+            f"steady_state_response needs a HarmonicRoad (gillespie, iso8608, sine), got {type(road).__name__}; "
+            "use simulate for events and measured profiles"
+        )
+    speed = check_speed(speed)
+    duration = road.length / speed if duration is None else _positive("duration", duration, "s")
+    fastest = _fastest_frequency(vehicle, road, speed)
+    if sample_rate is None:
+        sample_rate = DEFAULT_SAMPLES_PER_PERIOD * fastest
+    else:
+        _check_rate(_positive("sample_rate", sample_rate, "Hz"), fastest, "sample_rate")
+    time = _time_grid(duration, 1.0 / sample_rate)
+
+    omega = 2 * np.pi * road.wavenumber * speed
+    front = road.amplitude * np.exp(1j * road.phase)
+    inputs = np.column_stack([front, front * np.exp(-1j * omega * vehicle.wheelbase / speed)])  # eq. (9)
+    coordinates = np.einsum("kij,kj->ki", coordinate_transfer(vehicle, omega), inputs)
+    amplitudes = {}
+    for name, base in (("q", coordinates), ("u", inputs)):
+        amplitudes[name], amplitudes[f"{name}_dot"], amplitudes[f"{name}_ddot"] = base, 1j * omega[:, None] * base, -(omega**2)[:, None] * base
+    signals = {name: np.empty((time.size, a.shape[1])) for name, a in amplitudes.items()}
+    chunk = max(1, 2_000_000 // omega.size)
+    for start in range(0, time.size, chunk):
+        phasor = np.exp(1j * np.outer(time[start:start + chunk], omega))
+        for name, a in amplitudes.items():
+            signals[name][start:start + chunk] = (phasor @ a).real
+    return TimeResponse("steady_state", _ro(time), _ro(speed * time), speed, road.name, _readonly(signals), output_map(vehicle))
+
+
+def _ro(array: np.ndarray) -> np.ndarray:
+    array.setflags(write=False)
+    return array
+
+
+def discretise_foh(state: np.ndarray, state_input: np.ndarray, step: float):
+    """Exact first-order-hold discretisation of ``x' = A x + B u`` over ``step`` [s].
+
+    Exponentiates ``[[A h, B h, 0], [0, 0, I], [0, 0, 0]]`` (time scaled by the
+    step ``h``, the input ramping from ``u_k`` to ``u_{k+1}``) to get ``Phi``,
+    ``G1``, ``G2`` with ``x_{k+1} = Phi x_k + G1 u_k + G2 (u_{k+1} - u_k)``.
+    """
+    n, m = state_input.shape
+    block = np.zeros((n + 2 * m, n + 2 * m))
+    block[:n, :n] = state * step
+    block[:n, n:n + m] = state_input * step
+    block[n:n + m, n + m:] = np.eye(m)
+    exponential = scipy.linalg.expm(block)
+    return exponential[:n, :n], exponential[:n, n:n + m], exponential[:n, n + m:]
+
+
+def _propagate(transition: np.ndarray, forcing: np.ndarray, initial: np.ndarray) -> np.ndarray:
+    """States of ``x_{k+1} = Phi x_k + w_k`` from ``x_0``, vectorised over time.
+
+    Diagonalises ``Phi = V diag(mu) V^-1`` and runs each modal recursion
+    ``z_{k+1} = mu z_k + g_k`` with :func:`scipy.signal.lfilter` (one call per
+    mode, no Python loop over time). Falls back to a plain loop if ``V`` is
+    ill-conditioned (a nearly defective, critically damped system).
+    """
+    mu, vectors = np.linalg.eig(transition)
+    states = np.empty((forcing.shape[0] + 1, initial.size))
+    states[0] = initial
+    if np.linalg.cond(vectors) < 1e8:
+        modal_forcing = np.linalg.solve(vectors, forcing.T.astype(complex)).T
+        modal_initial = np.linalg.solve(vectors, initial.astype(complex))
+        modal = np.empty((forcing.shape[0], initial.size), dtype=complex)
+        for j in range(initial.size):
+            modal[:, j], _ = scipy.signal.lfilter([1.0], [1.0, -mu[j]], modal_forcing[:, j], zi=[mu[j] * modal_initial[j]])
+        states[1:] = (modal @ vectors.T).real
+    else:  # pragma: no cover - rare: defective transition matrix
+        for k in range(forcing.shape[0]):
+            states[k + 1] = transition @ states[k] + forcing[k]
+    return states
+
+
+def road_inputs(road: Road, vehicle: Vehicle, speed: float, time: np.ndarray) -> np.ndarray:
+    """Road elevation under the front and rear tyre, shape (n, 2) [m].
+
+    The front tyre is at ``V t``, the rear at ``V t - L``; before distance 0 the
+    road is level at ``road(0)`` (the car starts at rest there).
+    """
+    front_position = speed * time
+    rear_position = front_position - vehicle.wheelbase
+    start = float(road(np.array([0.0]))[0])
+    rear = np.full(time.shape, start)
+    on_road = rear_position >= 0
+    rear[on_road] = road(rear_position[on_road])
+    return np.column_stack([road(front_position), rear])
+
+
+def simulate(vehicle: Vehicle, road: Road, speed: float, duration: float, dt: float | None = None) -> TimeResponse:
+    """Transient ride from rest over any road at constant speed.
+
+    At ``t = 0`` the front axle is at distance 0, the rear at ``-L`` on a road
+    level at ``road(0)``, and the vehicle at rest in static equilibrium there
+    (every displacement equal to ``road(0)``, pitch 0). The state-space model
+    is discretised exactly for an input linear between samples
+    (:func:`discretise_foh`) and propagated (:func:`_propagate`). Road
+    velocity and acceleration are finite differences of the sampled input.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    road : Road
+        Any road of :mod:`vdm.roads`.
+    speed : float
+        [m/s], finite and > 0.
+    duration : float
+        [s], finite and > 0.
+    dt : float, optional
+        Time step [s]; default 1/20 of the period of the fastest content
+        (highest natural frequency, or speed over the road's shortest feature);
+        at most 1/4 of it.
+    """
+    speed = check_speed(speed)
+    duration = _positive("duration", duration, "s")
+    fastest = _fastest_frequency(vehicle, road, speed)
+    if dt is None:
+        dt = 1.0 / (DEFAULT_SAMPLES_PER_PERIOD * fastest)
+    else:
+        _check_rate(1.0 / _positive("dt", dt, "s"), fastest, "the sample rate 1/dt =")
+    time = _time_grid(duration, dt)
+    u = road_inputs(road, vehicle, speed, time)
+
+    mats = matrices(vehicle)
+    initial_coordinates = np.linalg.solve(mats.stiffness, mats.input_stiffness @ u[0])
+    initial = np.concatenate([initial_coordinates, np.zeros(4)])
+    transition, g1, g2 = discretise_foh(mats.state, mats.input, dt)
+    forcing = u[:-1] @ (g1 - g2).T + u[1:] @ g2.T
+    states = _propagate(transition, forcing, initial)
+
+    # static equilibrium on a level road at 0 is the origin: q itself is the displacement
+    accelerations = (states @ mats.state.T + u @ mats.input.T)[:, 4:]
+    u_dot = np.gradient(u, dt, axis=0) if time.size > 1 else np.zeros_like(u)
+    u_ddot = np.gradient(u_dot, dt, axis=0) if time.size > 1 else np.zeros_like(u)
+    signals = {
+        "q": states[:, :4].copy(), "q_dot": states[:, 4:].copy(), "q_ddot": accelerations,
+        "u": u, "u_dot": u_dot, "u_ddot": u_ddot,
+    }
+    return TimeResponse("transient", _ro(time), _ro(speed * time), speed, road.name, _readonly(signals), output_map(vehicle))
