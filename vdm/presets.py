@@ -28,7 +28,7 @@ from .parameters import Axle, Vehicle
 __all__ = ["paper", "paper_as_printed", "compact_car", "suv", "light_truck", "PRESETS", "get"]
 
 _PAPER_TIRE_RADIUS = 0.30  # m, not given in the paper (eq. 14 needs one)
-_PAPER_SPRING_FREE_HEIGHT = 0.45  # m, not given; above the 289 mm static deflection
+_PAPER_SPRING_FREE_HEIGHT = 0.50  # m, not given; above the 289 mm static deflection
 
 
 def _paper_axle(cg_distance: float, unsprung_mass: float, damping: float) -> Axle:

@@ -1,0 +1,6 @@
+"""The ipywidgets dashboard (needs the ``app`` extra): ``vdm.app.build().show()``."""
+
+from .dashboard import Dashboard, build
+from .session import Session
+
+__all__ = ["Dashboard", "Session", "build"]

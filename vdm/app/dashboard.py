@@ -1,0 +1,75 @@
+"""The dashboard: the paper's six screens as tabs, sharing one :class:`~vdm.app.session.Session`."""
+
+from __future__ import annotations
+
+import ipywidgets as w
+
+from .motion_screens import AnimationScreen, ModesScreen
+from .response_screens import FrequencyScreen, TimeScreen, speed_control
+from .session import Session
+from .track_screen import TrackScreen
+from .vehicle_screen import VehicleScreen
+from .widgets import guarded
+
+STYLE = """
+<style>
+.vdm-table-ii td, .vdm-table-ii th, .vdm-modes td, .vdm-modes th, .vdm-stats td, .vdm-stats th { padding: 2px 8px; border-bottom: 1px solid #eee; }
+.vdm-title { font-size: 20px; font-weight: 600; margin: 4px 0; }
+</style>
+"""
+
+
+class Dashboard:
+    """Build with ``Dashboard()``, show with ``display(dashboard.widget)`` or ``dashboard.show()``.
+
+    Screens are built when first shown and refreshed only when their inputs
+    changed (each result is computed once per change, in the session).
+    """
+
+    def __init__(self, session: Session | None = None):
+        self.session = session or Session()
+        speed = speed_control(self.session)
+        self.screens = [
+            VehicleScreen(self.session),
+            TrackScreen(self.session),
+            TimeScreen(self.session, speed),
+            FrequencyScreen(self.session, speed),
+            AnimationScreen(self.session),
+            ModesScreen(self.session),
+        ]
+        self.tabs = w.Tab(children=[screen.widget for screen in self.screens])
+        for index, screen in enumerate(self.screens):
+            self.tabs.set_title(index, screen.title)
+        self.tabs.observe(self._selected, names="selected_index")
+        self.message = w.HTML()
+        header = w.HTML(STYLE + "<div class='vdm-title'>vdm — vertical dynamics of a two-axle vehicle</div>"
+                        "<small>4-DOF pitch-plane model of the VDM paper: body bounce and pitch, front and rear wheel hop.</small>")
+        self.widget = w.VBox([header, self.message, self.tabs])
+        self.tabs.selected_index = 0
+        self.screens[0].show()
+
+    def _selected(self, change) -> None:
+        @guarded(lambda text: setattr(self.message, "value", text))
+        def switch():
+            for index, screen in enumerate(self.screens):
+                if index != change["new"]:
+                    screen.hide()
+            if change["new"] is not None:
+                self.screens[change["new"]].show()
+
+        switch()
+
+    def select(self, title: str) -> None:
+        """Show the tab called ``title``."""
+        self.tabs.selected_index = [s.title for s in self.screens].index(title)
+
+    def show(self):
+        from IPython.display import display
+
+        display(self.widget)
+        return self
+
+
+def build(session: Session | None = None) -> Dashboard:
+    """A dashboard on the paper's vehicle and track (or on ``session``)."""
+    return Dashboard(session)

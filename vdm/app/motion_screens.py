@@ -1,0 +1,122 @@
+"""Screens 5 and 6: "Animation" (the car on the track) and "Modes" (shape x sin(omega t)).
+
+Both show plain figures with frames, played by the browser (no kernel round
+trip per frame). A long animation is built in a worker thread with a
+progress bar, so the controls stay usable; a newer request supersedes it.
+"""
+
+from __future__ import annotations
+
+import html
+import threading
+
+import ipywidgets as w
+import numpy as np
+
+from ..plots import MAX_FRAMES, drive, mode
+from ..plots.animation import frame_count
+from .screen import Screen
+from .widgets import NumberControl, error_html, log, show_figure
+
+
+class AnimationScreen(Screen):
+    """Playback speed, displacement scale, frames per second, maximum time; the car on the road."""
+
+    title = "Animation"
+    threaded = True
+
+    def build(self):
+        self.playback = NumberControl("playback speed scale", "× real time", 0.5, 0.05, 2, 0.05, apply=lambda _: self.refresh())
+        self.exaggeration = NumberControl("displacement scale", "×", 3, 1, 50, 1, apply=lambda _: self.refresh())
+        self.fps = NumberControl("frames per second", "fps", 20, 5, 60, 1, apply=lambda _: self.refresh())
+        self.max_time = NumberControl("maximum animation time", "s", 4, 0.5, 30, 0.5, apply=lambda _: self.refresh())
+        self.progress = w.IntProgress(value=0, min=0, max=1, description="building", layout=w.Layout(visibility="hidden", width="360px"))
+        self.figure = w.Output()
+        self._generation = 0
+        self._worker: threading.Thread | None = None
+        controls = [self.playback, self.exaggeration, self.fps, self.max_time]
+        self._controls = controls
+        info = w.HTML(f"<small>Uses the Time response screen's ride (speed, steady state or transient). At most {MAX_FRAMES} frames.</small>")
+        return [w.VBox([c.box for c in controls]), info, self.message, self.progress, self.figure]
+
+    def render(self) -> None:
+        session = self.session
+        options = dict(playback=self.playback.si_value(), exaggeration=self.exaggeration.si_value(), fps=self.fps.si_value(), max_time=self.max_time.si_value())
+        response = session.time_response()
+        duration = min(options["max_time"], float(response.time[-1]))
+        count = frame_count(duration, options["fps"], options["playback"]) if all(v > 0 for v in options.values()) else 0
+        vehicle, road = session.vehicle, session.road
+        self._generation += 1
+        generation = self._generation
+
+        def progress(done, total):
+            if generation == self._generation:
+                self.progress.max, self.progress.value = total, done
+
+        def build():
+            try:
+                figure = drive(vehicle, response, road, progress=progress, **options)
+            except (ValueError, TypeError) as error:
+                if generation == self._generation:
+                    self.report(str(error))
+            except Exception as error:  # noqa: BLE001 - a worker must never take the kernel down
+                log.exception("animation build failed")
+                if generation == self._generation:
+                    self.report(f"internal error ({type(error).__name__}); the last good animation is kept")
+            else:
+                if generation == self._generation:
+                    show_figure(self.figure, figure)
+            finally:
+                if generation == self._generation:
+                    self.progress.layout.visibility = "hidden"
+
+        if self.threaded and count > 60:
+            self.progress.layout.visibility = "visible"
+            self.progress.value = 0
+            self._worker = threading.Thread(target=build, name="vdm-animation", daemon=True)
+            self._worker.start()
+        else:
+            build()
+
+    def wait(self, timeout: float = 60.0) -> None:
+        """Wait for a background build (tests)."""
+        if self._worker is not None:
+            self._worker.join(timeout)
+
+
+class ModesScreen(Screen):
+    """Table of the modes; the chosen mode's shape animated on the vehicle."""
+
+    title = "Modes"
+    depends_on = frozenset({"vehicle"})
+
+    def build(self):
+        self.table = w.HTML()
+        self.choice = w.Dropdown(options=[(f"mode {k + 1}", k) for k in range(4)], value=0, description="mode")
+        self.choice.observe(lambda _: self.refresh(), names="value")
+        self.scale = NumberControl("displacement scale", "m per unit", 0.1, 0.01, 0.5, 0.01, apply=lambda _: self.refresh())
+        self.figure = w.Output()
+        return [self.table, w.HBox([self.choice]), self.scale.box, self.message, self.figure]
+
+    def render(self) -> None:
+        modes = self.session.modes()
+        self.choice.options = [(f"mode {k + 1}: {label} ({f:.2f} Hz)", k) for k, (label, f) in enumerate(zip(modes.labels, modes.natural_frequency_hz))]
+        self.table.value = modes_html(modes)
+        show_figure(self.figure, mode(self.session.vehicle, modes, self.choice.value, scale=self.scale.si_value()))
+
+
+def modes_html(modes) -> str:
+    """Natural and damped frequencies, damping ratios, dominant motion and node of each mode."""
+    rows = []
+    for k in range(4):
+        node = modes.node_position[k]
+        node_text = "—" if np.isnan(node) else ("∞ (pure bounce)" if np.isinf(node) else f"{node:+.2f} m")
+        shape = ", ".join(f"{v:+.3f}" for v in modes.shapes[:, k])
+        rows.append(
+            f"<tr><td>{k + 1}</td><td>{html.escape(modes.labels[k])}</td><td>{modes.natural_frequency_hz[k]:.3f}</td>"
+            f"<td>{modes.damped_frequency_hz[k]:.3f}</td><td>{100 * modes.damping_ratio[k]:.2f}</td><td>{node_text}</td><td><small>{shape}</small></td></tr>"
+        )
+    return (
+        "<table class='vdm-modes' style='font-size:13px'><tr><th>mode</th><th>dominant motion</th><th>f<sub>n</sub> [Hz]</th><th>f<sub>d</sub> [Hz]</th>"
+        "<th>ζ [%]</th><th>node (from CG, + forward)</th><th>shape [y_v m, θ rad, y_rd m, y_rt m]</th></tr>" + "".join(rows) + "</table>"
+    )

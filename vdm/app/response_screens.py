@@ -1,0 +1,159 @@
+"""Screens 3 and 4: "Time response" (the paper's SSR, Fig. 5) and "Frequency response" (FRC, Fig. 6).
+
+Both draw into one live ``FigureWidget`` each, created when the tab is first
+shown and updated in place afterwards (DESIGN.md: every FigureWidget ships
+plotly.js, so there are only these two).
+"""
+
+from __future__ import annotations
+
+import html
+
+import ipywidgets as w
+import plotly.graph_objects as go
+
+from ..outputs import FORCE_OUTPUTS, OUTPUT_NAMES, unit
+from ..plots import frequency_response, time_response
+from ..plots.theme import OUTPUT_LABELS
+from .screen import Screen
+from .widgets import NumberControl, sync_figure_widget
+
+QUANTITY_OPTIONS = [("displacement", "displacement"), ("velocity", "velocity"), ("acceleration", "acceleration")]
+
+
+def speed_control(session) -> NumberControl:
+    """The vehicle speed in km/h (shown in m/s too), shared by the response screens."""
+    control = NumberControl("vehicle speed", "km/h", round(3.6 * session.speed, 3), 5, 200, 1, to_si=1 / 3.6)
+    metres = w.HTML(f"= {session.speed:.2f} m/s")
+    control.box.children = (*control.box.children[:4], metres, control.box.children[4])
+
+    def apply(value):
+        from ..frequency import check_speed
+
+        session.update(speed=check_speed(value))
+        metres.value = f"= {session.speed:.2f} m/s"
+
+    control._apply = apply
+    return control
+
+
+def _output_picker(default, options=OUTPUT_NAMES, rows=8):
+    return w.SelectMultiple(options=[(OUTPUT_LABELS[n], n) for n in options], value=tuple(default), rows=rows, description="outputs", layout=w.Layout(width="360px"))
+
+
+class TimeScreen(Screen):
+    """Steady state or transient; outputs; quantity; against time or distance; RMS and peak."""
+
+    title = "Time response"
+
+    def __init__(self, session, speed: NumberControl):
+        super().__init__(session)
+        self.speed = speed
+
+    def build(self):
+        self.mode = w.ToggleButtons(options=[("steady state", "steady_state"), ("transient from rest", "transient")], value=self.session.time_mode, description="response")
+        self.mode.observe(lambda change: self.session.update(time_mode=change["new"]), names="value")
+        self.duration = NumberControl("transient duration", "s", round(self.session.default_duration(), 2), 0.5, 60, 0.5, apply=lambda value: self.session.update(transient_duration=self._duration(value)))
+        self.outputs = _output_picker(("body", "pitch", "front_body", "rear_body"))
+        self.quantity = w.ToggleButtons(options=QUANTITY_OPTIONS, value="displacement", description="quantity")
+        self.against = w.ToggleButtons(options=[("time", "time"), ("distance", "distance")], value="time", description="against")
+        for control in (self.outputs, self.quantity, self.against):
+            control.observe(lambda _: self.refresh(), names="value")
+        self.note = w.HTML()
+        self.figure = go.FigureWidget()
+        self.stats = w.HTML()
+        left = w.VBox([self.speed.box, self.mode, self.duration.box, self.quantity, self.against, self.note])
+        return [w.HBox([left, self.outputs], layout=w.Layout(flex_flow="row wrap")), self.message, self.figure, self.stats]
+
+    @staticmethod
+    def _duration(value):
+        if not value > 0:
+            raise ValueError(f"duration must be a finite number > 0 s, got {value!r}")
+        return value
+
+    def render(self) -> None:
+        session = self.session
+        outputs = list(self.outputs.value) or ["body"]
+        response = session.time_response()
+        if session.effective_time_mode() != session.time_mode:
+            self.note.value = "<small>this road is not harmonic: it is ridden as a transient from rest</small>"
+        else:
+            self.note.value = ""
+        self.current = (response, outputs, self.quantity.value)
+        figure = time_response(response, outputs, quantity=self.quantity.value, against=self.against.value, height=None)
+        sync_figure_widget(self.figure, figure)
+        self.stats.value = stats_html(response, outputs, self.quantity.value)
+
+
+def stats_html(response, outputs, quantity) -> str:
+    """RMS and peak of each shown output, in SI units."""
+    rows = []
+    for name in outputs:
+        q = "displacement" if name in FORCE_OUTPUTS else quantity
+        values = response.get(name, q)
+        rms, peak = float((values**2).mean() ** 0.5), float(abs(values).max())
+        rows.append(f"<tr><td>{html.escape(OUTPUT_LABELS[name])}</td><td>{rms:.4g}</td><td>{peak:.4g}</td><td>{unit(name, q)}</td></tr>")
+    kind = "steady state" if response.kind == "steady_state" else "transient from rest"
+    return (
+        f"<table class='vdm-stats' style='font-size:13px'><tr><th style='text-align:left'>{kind}, {response.time[-1]:.2f} s</th><th>RMS</th><th>peak</th><th>unit</th></tr>"
+        + "".join(rows) + "</table>"
+    )
+
+
+EXCITATION_OPTIONS = [
+    ("in phase at both axles (paper)", "in_phase"),
+    ("anti-phase", "anti_phase"),
+    ("front axle only", "front"),
+    ("rear axle only", "rear"),
+    ("road at the vehicle speed (rear delayed L/V)", "road"),
+]
+
+
+class FrequencyScreen(Screen):
+    """Excitation, outputs, quantity, lin/log frequency, linear/dB amplitude; natural frequencies marked."""
+
+    title = "Frequency response"
+    depends_on = frozenset({"vehicle", "speed"})
+
+    def __init__(self, session, speed: NumberControl):
+        super().__init__(session)
+        self.speed = speed
+
+    def build(self):
+        self.excitation = w.Dropdown(options=EXCITATION_OPTIONS, value="in_phase", description="excitation", layout=w.Layout(width="420px"))
+        self.outputs = _output_picker(("body", "pitch", "front_wheel", "rear_wheel"))
+        self.quantity = w.ToggleButtons(options=QUANTITY_OPTIONS, value="displacement", description="quantity")
+        self.frequency_axis = w.ToggleButtons(options=[("linear", False), ("log", True)], value=False, description="frequency")
+        self.amplitude_axis = w.ToggleButtons(options=[("linear", False), ("dB", True)], value=False, description="amplitude")
+        self.max_frequency = NumberControl("highest frequency", "Hz", 20, 2, 100, 1, apply=self._max_frequency)
+        for control in (self.excitation, self.outputs, self.quantity, self.frequency_axis, self.amplitude_axis):
+            control.observe(lambda _: self.refresh(), names="value")
+        self.figure = go.FigureWidget()
+        self.peaks = w.HTML()
+        left = w.VBox([self.excitation, self.speed.box, self.quantity, self.frequency_axis, self.amplitude_axis, self.max_frequency.box])
+        return [w.HBox([left, self.outputs], layout=w.Layout(flex_flow="row wrap")), self.message, self.figure, self.peaks]
+
+    def _max_frequency(self, value):
+        if not 0 < value <= 1000:
+            raise ValueError(f"highest frequency must be > 0 and at most 1000 Hz, got {value!r}")
+        self.refresh()
+
+    def render(self) -> None:
+        session = self.session
+        outputs = [n for n in self.outputs.value if not (n in FORCE_OUTPUTS and self.quantity.value != "displacement")] or ["body"]
+        frf = session.frequency_response(self.excitation.value, self.max_frequency.si_value())
+        modes = session.modes()
+        figure = frequency_response(
+            frf, outputs, quantity=self.quantity.value, db=self.amplitude_axis.value, log_frequency=self.frequency_axis.value,
+            natural_frequencies_hz=modes.natural_frequency_hz,
+        )
+        sync_figure_widget(self.figure, figure)
+        self.current = (frf, outputs, self.quantity.value)
+        rows = []
+        for name in outputs:
+            peaks = ", ".join(f"{p:.2f}" for p in frf.peaks(name, self.quantity.value)) or "none"
+            rows.append(f"{html.escape(OUTPUT_LABELS[name])}: {peaks}")
+        dropped = [n for n in self.outputs.value if n not in outputs]
+        note = f"<br><small>forces are shown only for quantity 'displacement' (their value): {', '.join(dropped)} left out</small>" if dropped else ""
+        listing = ", ".join(f"{f:.2f}" for f in modes.natural_frequency_hz)
+        self.peaks.value = f"<small>natural frequencies [Hz]: {listing}<br>amplitude peaks [Hz] — " + "; ".join(rows) + f"</small>{note}"

@@ -1,0 +1,72 @@
+"""What every screen shares: lazy building, refresh only when shown and out of date."""
+
+from __future__ import annotations
+
+import ipywidgets as w
+
+from .session import Session
+from .widgets import error_html, guarded
+
+
+class Screen:
+    """One tab of the dashboard.
+
+    Subclasses implement :meth:`build` (make the widgets, once, when the tab is
+    first shown) and :meth:`render` (draw from the session's current results).
+    ``depends_on`` names the session changes that make the screen out of date.
+    """
+
+    title = ""
+    depends_on: frozenset[str] = frozenset({"vehicle", "road", "speed", "time_mode", "transient_duration"})
+
+    def __init__(self, session: Session):
+        self.session = session
+        self.message = w.HTML("")
+        self.widget = w.VBox([w.HTML("<i>loading…</i>")])
+        self.built = False
+        self.visible = False
+        self.stale = True
+        self.renders = 0
+        session.on_change(self._on_session_change)
+
+    def report(self, text: str) -> None:
+        """Show a screen-level message (errors of the screen's own controls)."""
+        self.message.value = error_html(text)
+
+    def _on_session_change(self, changed: set[str]) -> None:
+        if changed & self.depends_on:
+            self.stale = True
+            if self.visible:
+                self.refresh()
+
+    def show(self) -> None:
+        """The tab became visible: build if needed, then bring it up to date."""
+        self.visible = True
+        if not self.built:
+            self.widget.children = self.build()
+            self.built = True
+        if self.stale:
+            self.refresh()
+
+    def hide(self) -> None:
+        self.visible = False
+
+    def refresh(self) -> None:
+        """Re-render now; an error keeps the last good figures and shows the message."""
+        if not self.built:
+            return
+
+        @guarded(self.report)
+        def run():
+            self.render()
+            self.stale = False
+            self.renders += 1
+            self.message.value = ""
+
+        run()
+
+    def build(self) -> list[w.Widget]:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def render(self) -> None:  # pragma: no cover - abstract
+        raise NotImplementedError

@@ -1,0 +1,111 @@
+"""The state one user's dashboard shares between screens, and the results computed from it.
+
+Every screen reads the current vehicle, road and speed from one :class:`Session`
+and asks it for results. Each result is computed once per change of its
+inputs and cached, so a parameter change costs one computation however many
+screens show it.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+from .. import presets, roads
+from ..frequency import FrequencyResponse, frequency_response
+from ..modes import ModalAnalysis, modal_analysis
+from ..parameters import Vehicle
+from ..roads import HarmonicRoad, Road
+from ..statics import StaticDeflection, static_deflection
+from ..time_response import TimeResponse, simulate, steady_state_response
+
+#: Frequency grid of the frequency-response screen: points per curve.
+FREQUENCY_POINTS = 1200
+
+#: Default speed: 72 km/h [m/s].
+DEFAULT_SPEED = 20.0
+
+
+class Session:
+    """Current inputs (last good values) and cached results.
+
+    Attributes
+    ----------
+    vehicle : Vehicle
+    road : Road
+    speed : float
+        [m/s]
+    time_mode : {"steady_state", "transient"}
+    transient_duration : float or None
+        [s]; None: the time to travel the road plus the wheelbase.
+    """
+
+    def __init__(self, vehicle: Vehicle | None = None, road: Road | None = None, speed: float = DEFAULT_SPEED):
+        self.vehicle = vehicle or presets.paper()
+        self.road = road or roads.gillespie()
+        self.speed = speed
+        self.time_mode = "steady_state"
+        self.transient_duration: float | None = None
+        self._listeners: list[Callable[[set[str]], None]] = []
+        self._cache: dict = {}
+        self.computations = 0  # how many results were computed (tests check "once per change")
+
+    # ------------------------------------------------------------ changes
+    def on_change(self, listener: Callable[[set[str]], None]) -> None:
+        """Call ``listener(changed)`` after every change; ``changed`` names what changed."""
+        self._listeners.append(listener)
+
+    def update(self, **changes) -> None:
+        """Set any of ``vehicle``, ``road``, ``speed``, ``time_mode``, ``transient_duration`` and notify."""
+        changed = set()
+        for name, value in changes.items():
+            if name not in ("vehicle", "road", "speed", "time_mode", "transient_duration"):
+                raise AttributeError(name)
+            if getattr(self, name) is not value and getattr(self, name) != value:
+                setattr(self, name, value)
+                changed.add(name)
+        if changed:
+            for listener in list(self._listeners):
+                listener(changed)
+
+    # ------------------------------------------------------------ results
+    def _cached(self, key, compute):
+        if key not in self._cache:
+            if len(self._cache) > 64:
+                self._cache.clear()
+            self._cache[key] = compute()
+            self.computations += 1
+        return self._cache[key]
+
+    def modes(self) -> ModalAnalysis:
+        return self._cached(("modes", self.vehicle), lambda: modal_analysis(self.vehicle))
+
+    def statics(self) -> StaticDeflection:
+        return self._cached(("statics", self.vehicle), lambda: static_deflection(self.vehicle))
+
+    def frequency_response(self, excitation: str, max_frequency: float) -> FrequencyResponse:
+        speed = self.speed if excitation == "road" else None
+        key = ("frf", self.vehicle, excitation, speed, max_frequency)
+        grid = np.linspace(0.0, max_frequency, FREQUENCY_POINTS)
+        return self._cached(key, lambda: frequency_response(self.vehicle, grid, excitation, speed=speed))
+
+    @property
+    def road_is_harmonic(self) -> bool:
+        return isinstance(self.road, HarmonicRoad)
+
+    def effective_time_mode(self) -> str:
+        """The steady state needs a harmonic road; other roads always ride as a transient."""
+        return self.time_mode if self.road_is_harmonic else "transient"
+
+    def default_duration(self) -> float:
+        """Time to travel the road and then the wheelbase [s]."""
+        return (self.road.length + self.vehicle.wheelbase) / self.speed
+
+    def time_response(self) -> TimeResponse:
+        mode = self.effective_time_mode()
+        duration = self.transient_duration or self.default_duration()
+        key = ("time", self.vehicle, self.road, self.speed, mode, duration if mode == "transient" else None)
+        if mode == "steady_state":
+            return self._cached(key, lambda: steady_state_response(self.vehicle, self.road, self.speed))
+        return self._cached(key, lambda: simulate(self.vehicle, self.road, self.speed, duration))

@@ -1,0 +1,148 @@
+"""Screen 2, "Track": the road profile (Table I's Gillespie track by default), its plot and PSD."""
+
+from __future__ import annotations
+
+import html
+
+import ipywidgets as w
+
+from .. import roads
+from ..plots import profile, psd
+from ..roads import SpectralRoad
+from .screen import Screen
+from .widgets import NumberControl, error_html, show_figure
+
+#: road type -> (label, [(parameter, label, unit, factor to SI, default, min, max, step, integer)])
+ROAD_TYPES = {
+    "gillespie": ("Gillespie PSD (paper, Table I)", [
+        ("roughness", "G0 roughness magnitude", "×1e-6 m", 1e-6, 3.8, 0.1, 50, 0.1, False),
+        ("cutoff", "n0 cutoff wavenumber", "cycles/m", 1.0, 0.164, 0.01, 1.0, 0.001, False),
+        ("length", "profile length", "m", 1.0, 100, 10, 2000, 10, False),
+        ("harmonics", "number of harmonic terms", "", 1.0, 50, 1, 2000, 1, True),
+        ("seed", "random seed (phases)", "", 1.0, 0, 0, 1000, 1, True),
+    ]),
+    "iso8608": ("ISO 8608 class", [
+        ("length", "profile length", "m", 1.0, 100, 10, 2000, 10, False),
+        ("harmonics", "number of harmonic terms", "", 1.0, 200, 1, 2000, 1, True),
+        ("seed", "random seed (phases)", "", 1.0, 0, 0, 1000, 1, True),
+    ]),
+    "bump": ("Bump", [
+        ("height", "bump height", "mm", 1e-3, 50, 1, 300, 1, False),
+        ("length", "bump length", "m", 1.0, 0.5, 0.05, 10, 0.05, False),
+        ("start", "start distance", "m", 1.0, 5, 0, 100, 0.5, False),
+    ]),
+    "pothole": ("Pothole", [
+        ("depth", "pothole depth", "mm", 1e-3, 50, 1, 300, 1, False),
+        ("length", "pothole length", "m", 1.0, 0.6, 0.05, 10, 0.05, False),
+        ("start", "start distance", "m", 1.0, 5, 0, 100, 0.5, False),
+    ]),
+    "step": ("Step", [
+        ("height", "step height (− for down)", "mm", 1e-3, 20, -200, 200, 1, False),
+        ("start", "step distance", "m", 1.0, 5, 0, 100, 0.5, False),
+    ]),
+    "ramp": ("Ramp", [
+        ("height", "ramp rise", "mm", 1e-3, 50, -300, 300, 1, False),
+        ("length", "ramp length", "m", 1.0, 2, 0.1, 50, 0.1, False),
+        ("start", "start distance", "m", 1.0, 5, 0, 100, 0.5, False),
+    ]),
+    "sine": ("Sine", [
+        ("amplitude", "amplitude", "mm", 1e-3, 10, 0, 200, 1, False),
+        ("wavelength", "wavelength", "m", 1.0, 5, 0.2, 100, 0.1, False),
+        ("length", "track length", "m", 1.0, 100, 5, 2000, 5, False),
+    ]),
+    "csv": ("Measured profile (CSV upload)", []),
+}
+
+
+class TrackScreen(Screen):
+    """Road type and parameters; profile plot; PSD against the target for spectral roads."""
+
+    title = "Track"
+    depends_on = frozenset({"road"})
+
+    def build(self):
+        self.kind = w.Dropdown(options=[(label, key) for key, (label, _) in ROAD_TYPES.items()], value="gillespie", description="Road", layout=w.Layout(width="380px"))
+        self.kind.observe(self._kind_changed, names="value")
+        self.road_class = w.Dropdown(options=list("ABCDEFGH"), value="C", description="ISO class", layout=w.Layout(width="200px"))
+        self.road_class.observe(lambda _: self._apply(), names="value")
+        self.shape = w.Dropdown(options=[("half-sine", "half_sine"), ("cosine", "cosine")], value="half_sine", description="shape", layout=w.Layout(width="200px"))
+        self.shape.observe(lambda _: self._apply(), names="value")
+        self.upload = w.FileUpload(accept=".csv,.txt", multiple=False, description="Upload CSV")
+        self.upload.observe(self._uploaded, names="value")
+        self.upload_help = w.HTML("<small>two columns, distance and elevation in metres; comma or whitespace separated; a header line is allowed; at most 1,000,000 points. Outside its range the road is flat at its end elevation.</small>")
+        self.controls = {
+            kind: {spec[0]: NumberControl(spec[1], spec[2], spec[4], spec[5], spec[6], spec[7], to_si=spec[3], integer=spec[8], apply=lambda _value: self._apply()) for spec in specs}
+            for kind, (_, specs) in ROAD_TYPES.items()
+        }
+        self.uploaded_road = None
+        self.parameters = w.VBox()
+        self.summary = w.HTML()
+        self.profile = w.Output()
+        self.spectrum = w.Output()
+        self._kind_changed()
+        return [w.HBox([self.kind]), self.parameters, self.message, self.summary, self.profile, self.spectrum]
+
+    def _kind_changed(self, change=None) -> None:
+        kind = self.kind.value
+        rows = [c.box for c in self.controls[kind].values()]
+        if kind == "iso8608":
+            rows.insert(0, self.road_class)
+        if kind == "bump":
+            rows.append(self.shape)
+        if kind == "csv":
+            rows = [self.upload, self.upload_help]
+        self.parameters.children = rows
+        if change is not None and kind != "csv":
+            self._apply()
+        elif change is not None and self.uploaded_road is not None:
+            self.session.update(road=self.uploaded_road)
+
+    def _values(self) -> dict:
+        return {name: control.si_value() for name, control in self.controls[self.kind.value].items()}
+
+    def _apply(self) -> None:
+        """Build the road from the controls; a refused value shows its message here."""
+        kind = self.kind.value
+        values = self._values()
+        try:
+            if kind == "gillespie":
+                road = roads.gillespie(**values)
+            elif kind == "iso8608":
+                road = roads.iso8608(self.road_class.value, **values)
+            elif kind == "bump":
+                road = roads.bump(shape=self.shape.value, **values)
+            else:
+                road = getattr(roads, kind)(**values)
+        except (ValueError, TypeError) as error:
+            self.report(str(error))
+            return
+        self.message.value = ""
+        self.session.update(road=road)
+
+    def _uploaded(self, change) -> None:
+        files = change["new"]
+        if not files:
+            return
+        item = files[0]
+        self.summary.value = f"<i>reading {html.escape(item.get('name', 'file'))}…</i>"
+        try:
+            road = roads.from_csv(bytes(item["content"]), name=item.get("name") or "uploaded profile")
+        except (ValueError, TypeError) as error:
+            self.report(f"{item.get('name', 'file')}: {error}")
+            self.summary.value = ""
+            return
+        self.message.value = ""
+        self.uploaded_road = road
+        self.session.update(road=road)
+
+    def render(self) -> None:
+        road = self.session.road
+        description = f"<b>{html.escape(road.name)}</b>"
+        if isinstance(road, SpectralRoad):
+            description += f" — RMS elevation {1000 * road.variance ** 0.5:.1f} mm over one period of {road.length:g} m"
+        self.summary.value = description
+        show_figure(self.profile, profile(road, height=280))
+        if isinstance(road, SpectralRoad):
+            show_figure(self.spectrum, psd(road, height=320))
+        else:
+            self.spectrum.outputs = ()

@@ -1,0 +1,160 @@
+"""Screen 1, "Vehicle": the parameters of Fig. 3 / Table I, presets, save and load, schematic, Table II."""
+
+from __future__ import annotations
+
+import base64
+import dataclasses
+import html
+
+import ipywidgets as w
+
+from .. import presets
+from ..parameters import Vehicle
+from ..plots import schematic
+from ..report import table_ii
+from .screen import Screen
+from .widgets import NumberControl, error_html, show_figure
+
+#: (field, label in the paper's notation, unit shown, factor to SI, min, max, step)
+BODY_FIELDS = [
+    ("mass", "m_v body (sprung) mass", "kg", 1.0, 200, 5000, 10),
+    ("pitch_inertia", "J_v pitch inertia", "kg m²", 1.0, 100, 12000, 50),
+]
+AXLE_FIELDS = [
+    ("cg_distance", "{l} CG to axle", "m", 1.0, 0.3, 3.0, 0.01),
+    ("unsprung_mass", "{m} unsprung mass / wheel", "kg", 1.0, 5, 200, 1),
+    ("spring_stiffness", "{ks} spring / wheel", "kN/m", 1e3, 1, 200, 0.5),
+    ("damping", "{cs} damper / wheel", "N s/m", 1.0, 0, 10000, 10),
+    ("tire_stiffness", "{k} tyre / wheel", "kN/m", 1e3, 20, 1000, 5),
+    ("tire_radius", "{r} tyre radius", "mm", 1e-3, 150, 600, 5),
+    ("spring_free_height", "{s} spring free height", "mm", 1e-3, 100, 1200, 10),
+    ("wheels", "wheels on the axle", "", 1.0, 1, 4, 1),
+]
+SYMBOLS = {
+    "front": dict(l="l_d", m="m_d", ks="k_sd", cs="c_sd", k="k_d", r="r_d", s="s_d"),
+    "rear": dict(l="l_t", m="m_t", ks="k_st", cs="c_st", k="k_t", r="r_r", s="s_r"),
+}
+PRESET_LABELS = {
+    "paper": "Paper (reproduces Table II)",
+    "paper-as-printed": "Paper, Table I as printed",
+    "compact-car": "Compact car",
+    "suv": "SUV",
+    "light-truck": "Light truck",
+}
+
+
+def _display(vehicle: Vehicle, group: str, field: str, factor: float) -> float:
+    source = vehicle if group == "body" else getattr(vehicle, group)
+    return round(getattr(source, field) / factor, 6)
+
+
+class VehicleScreen(Screen):
+    """Parameters with units, presets, reset, JSON save/load, schematic and Table II."""
+
+    title = "Vehicle"
+    depends_on = frozenset({"vehicle"})
+
+    def build(self):
+        self.controls: dict[tuple[str, str], NumberControl] = {}
+        sections = []
+        for group, fields in (("body", BODY_FIELDS), ("front", AXLE_FIELDS), ("rear", AXLE_FIELDS)):
+            rows = []
+            for field, label, unit, factor, low, high, step in fields:
+                text = label.format(**SYMBOLS.get(group, {}))
+                control = NumberControl(
+                    text, unit, _display(self.session.vehicle, group, field, factor), low, high, step,
+                    to_si=factor, integer=field == "wheels", apply=self._applier(group, field),
+                )
+                self.controls[(group, field)] = control
+                rows.append(control.box)
+            heading = {"body": "Body", "front": "Front axle (d)", "rear": "Rear axle (t)"}[group]
+            sections.append(w.HTML(f"<b>{heading}</b>"))
+            sections.extend(rows)
+
+        self.preset = w.Dropdown(options=[(label, key) for key, label in PRESET_LABELS.items()], value="paper", description="Preset", layout=w.Layout(width="330px"))
+        self.preset.observe(lambda change: self._load(presets.get(change["new"])), names="value")
+        self.reset = w.Button(description="Reset", tooltip="back to the selected preset", icon="")
+        self.reset.on_click(lambda _: self._load(presets.get(self.preset.value)))
+        self.download = w.HTML()
+        self.upload = w.FileUpload(accept=".json", multiple=False, description="Load JSON")
+        self.upload.observe(self._uploaded, names="value")
+        self.file_message = w.HTML()
+        toolbar = w.HBox([self.preset, self.reset, self.download, self.upload, self.file_message], layout=w.Layout(align_items="center", flex_flow="row wrap"))
+
+        self.figure = w.Output(layout=w.Layout(width="100%"))
+        self.table = w.HTML()
+        controls = w.VBox(sections, layout=w.Layout(width="640px"))
+        results = w.VBox([self.figure, self.table], layout=w.Layout(flex="1", min_width="420px"))
+        note = w.HTML(
+            "<small>Per-wheel values, as a spec sheet gives them; the model lumps each axle's wheels. "
+            "The paper preset explains how Table I and Table II reconcile (see README).</small>"
+        )
+        return [toolbar, self.message, w.HBox([controls, results], layout=w.Layout(flex_flow="row wrap")), note]
+
+    # ------------------------------------------------------------ inputs
+    def _applier(self, group: str, field: str):
+        def apply(value):
+            vehicle = self.session.vehicle
+            if group == "body":
+                candidate = dataclasses.replace(vehicle, **{field: value})
+            else:
+                axle = dataclasses.replace(getattr(vehicle, group), **{field: value})
+                candidate = dataclasses.replace(vehicle, **{group: axle})
+            self.session.update(vehicle=candidate)
+
+        return apply
+
+    def _load(self, vehicle: Vehicle) -> None:
+        """Show every value of ``vehicle`` in the controls, then apply it once."""
+        for (group, field), control in self.controls.items():
+            factor = next(spec[3] for spec in (BODY_FIELDS if group == "body" else AXLE_FIELDS) if spec[0] == field)
+            control.set(_display(vehicle, group, field, factor))
+        self.session.update(vehicle=vehicle)
+        self.file_message.value = ""
+
+    def _uploaded(self, change) -> None:
+        files = change["new"]
+        if not files:
+            return
+        item = files[0]
+        try:
+            vehicle = Vehicle.from_json(bytes(item["content"]))
+        except (ValueError, TypeError, RecursionError) as error:
+            self.file_message.value = error_html(f"{item.get('name', 'file')}: {error}")
+            return
+        self._load(vehicle)
+        self.file_message.value = f"<small>loaded {html.escape(item.get('name', 'file'))}</small>"
+
+    # ------------------------------------------------------------ output
+    def render(self) -> None:
+        vehicle = self.session.vehicle
+        show_figure(self.figure, schematic(vehicle, height=400))
+        self.table.value = table_html(table_ii(vehicle), self.session.statics())
+        payload = base64.b64encode(vehicle.to_json().encode()).decode()
+        self.download.value = f'<a download="vdm-vehicle.json" href="data:application/json;base64,{payload}" style="margin:0 8px">⤓ Save design (JSON)</a>'
+
+
+def table_html(table: dict, statics) -> str:
+    """Table II (natural frequencies, modal damping, static deflections) as an HTML table."""
+    rows = []
+    for k, (f, z, label) in enumerate(zip(table["natural_frequency_hz"], table["modal_damping_percent"], table["mode_labels"]), 1):
+        rows.append(f"<tr><td>{k}º mode</td><td>{html.escape(label)}</td><td>{f:.2f}</td><td>{z:.2f}</td></tr>")
+    deflections = table["static_deflection_mm"]
+    static_rows = "".join(
+        f"<tr><td colspan=2>{title}</td><td colspan=2>{deflections[key]:.0f}</td></tr>"
+        for key, title in (("front_spring", "Front spring"), ("rear_spring", "Rear spring"), ("front_tire", "Front tire"), ("rear_tire", "Rear tire"))
+    )
+    warnings = []
+    for side, bottoms in (("front", statics.front_spring_bottoms), ("rear", statics.rear_spring_bottoms)):
+        if bottoms:
+            warnings.append(f"the {side} spring's static deflection exceeds its free height: it would bottom out")
+    warning_html = "".join(error_html(text) + "<br>" for text in warnings)
+    return (
+        '<table class="vdm-table-ii" style="border-collapse:collapse;font-size:13px">'
+        "<tr><th colspan=4 style='text-align:left'>Table II — natural frequencies, modal damping, static displacements</th></tr>"
+        "<tr><th></th><th>dominant motion</th><th>f<sub>n</sub> [Hz]</th><th>ζ [%]</th></tr>"
+        + "".join(rows)
+        + "<tr><th colspan=2 style='text-align:left'>Static displacement (per wheel)</th><th colspan=2>[mm]</th></tr>"
+        + static_rows
+        + f"</table>{warning_html}"
+    )

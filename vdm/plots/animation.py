@@ -1,0 +1,191 @@
+"""Client-side animations: the car driving over the track (the paper's "Animation" screen)
+and a vibration mode as ``shape x sin(omega t)`` (the "Modes" screen).
+
+Both are plain :class:`plotly.graph_objects.Figure` objects with ``frames``: the
+browser plays them with plotly's own Play/Pause buttons and time slider, with
+no round trip to the Python kernel per frame.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import plotly.graph_objects as go
+
+from ..modes import ModalAnalysis
+from ..parameters import Vehicle
+from ..roads import Road
+from ..time_response import TimeResponse
+from .car import BODY_HEIGHT, BODY_OVERHANG, pose, pose_traces, pose_xy
+from .theme import apply_theme
+
+#: Most frames an animation may have (keeps the page small: ~6 kB per frame).
+MAX_FRAMES = 600
+
+_ROAD_POINTS = 120
+_DECIMALS = 4  # 0.1 mm in the drawing: enough for the eye, halves the JSON
+
+
+def _round(values) -> list:
+    return [None if v is None else round(float(v), _DECIMALS) for v in values]
+
+
+def _frame_data(xy_pairs) -> list[dict]:
+    """Frame traces carrying only x and y: plotly keeps each trace's style from the figure."""
+    return [dict(type="scatter", x=_round(x), y=_round(z)) for x, z in xy_pairs]
+
+
+def _controls(frame_names: list[str], frame_ms: float, labels: list[str], prefix: str) -> dict:
+    """Play/Pause buttons and a slider over the frames, for ``figure.update_layout``."""
+    play = dict(frame=dict(duration=frame_ms, redraw=False), fromcurrent=True, transition=dict(duration=0), mode="immediate")
+    pause = dict(frame=dict(duration=0, redraw=False), mode="immediate", transition=dict(duration=0))
+    return dict(
+        updatemenus=[dict(
+            type="buttons", direction="left", x=0.0, y=-0.12, xanchor="left", yanchor="top", showactive=False,
+            buttons=[dict(label="▶ Play", method="animate", args=[None, play]), dict(label="❚❚ Pause", method="animate", args=[[None], pause])],
+        )],
+        sliders=[dict(
+            x=0.18, y=-0.08, len=0.82, xanchor="left", yanchor="top", currentvalue=dict(prefix=prefix, font=dict(size=12)),
+            transition=dict(duration=0),
+            steps=[dict(method="animate", label=label, args=[[name], pause]) for name, label in zip(frame_names, labels)],
+        )],
+    )
+
+
+def frame_count(duration: float, fps: float, playback: float) -> int:
+    """Frames to show ``duration`` simulated seconds at ``fps`` frames per second, ``playback`` x real time."""
+    return int(math.floor(duration * fps / playback + 1e-9)) + 1
+
+
+def drive(
+    vehicle: Vehicle,
+    response: TimeResponse,
+    road: Road,
+    *,
+    playback: float = 1.0,
+    exaggeration: float = 1.0,
+    fps: float = 20.0,
+    max_time: float = 8.0,
+    height: int = 420,
+    progress=None,
+) -> go.Figure:
+    """The car driving over the road with its computed response, animated client-side.
+
+    The camera follows the car; the road scrolls under it.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    response : TimeResponse
+        The ride to show (steady state or transient) on ``road``.
+    road : Road
+        The road the response was computed on.
+    playback : float
+        Playback speed as a fraction of real time, > 0 (0.25 = four times slower).
+    exaggeration : float
+        Displacement scale, > 0: vertical displacements (body, wheels, road) are
+        drawn this many times larger.
+    fps : float
+        Frames per second of the animation, > 0.
+    max_time : float
+        Longest stretch of the ride shown [s] of simulated time, > 0 (cut to the response's length).
+    progress : callable, optional
+        Called as ``progress(done, total)`` while frames are built.
+
+    Raises
+    ------
+    ValueError
+        A parameter out of range, or more than :data:`MAX_FRAMES` frames needed.
+    """
+    for name, value in (("playback", playback), ("exaggeration", exaggeration), ("fps", fps), ("max_time", max_time)):
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+    duration = min(max_time, float(response.time[-1]))
+    count = frame_count(duration, fps, playback)
+    if count > MAX_FRAMES:
+        raise ValueError(
+            f"this animation needs {count} frames ({duration:g} s at {fps:g} fps, playback x{playback:g}); "
+            f"at most {MAX_FRAMES} are allowed: lower fps or max_time, or raise the playback speed"
+        )
+    times = np.arange(count) * playback / fps
+    q = np.column_stack([np.interp(times, response.time, response.coordinates["q"][:, i]) for i in range(4)])
+    u = np.column_stack([np.interp(times, response.time, response.coordinates["u"][:, i]) for i in range(2)])
+    l_d, l_t = vehicle.front.cg_distance, vehicle.rear.cg_distance
+    window = np.linspace(-l_t - BODY_OVERHANG - 2.0, l_d + BODY_OVERHANG + 2.0, _ROAD_POINTS)
+    level_before_start = response.kind == "transient"
+    start_height = float(road(np.array([0.0]))[0])
+
+    def road_heights(k: int) -> np.ndarray:
+        positions = response.speed * times[k] - l_d + window  # road under each x of the window
+        heights = road(positions)
+        return np.where(positions < 0, start_height, heights) if level_before_start else heights
+
+    frames = []
+    for k in range(count):
+        xy = [(window, exaggeration * road_heights(k)), *pose_xy(pose(vehicle, q[k], u[k], exaggeration))]
+        frames.append(go.Frame(data=_frame_data(xy), name=str(k)))
+        if progress is not None and (k % 20 == 0 or k == count - 1):
+            progress(k + 1, count)
+    road_trace = go.Scatter(x=window, y=exaggeration * road_heights(0), mode="lines", line=dict(color="#7f7f7f", width=2), fill="tozeroy", fillcolor="rgba(127,127,127,0.15)", hoverinfo="skip", showlegend=False, name="road")
+    figure = go.Figure(data=[road_trace, *pose_traces(pose(vehicle, q[0], u[0], exaggeration))], frames=frames)
+    top = max(vehicle.front.tire_radius + vehicle.front.spring_free_height, vehicle.rear.tire_radius + vehicle.rear.spring_free_height) + BODY_HEIGHT
+    span = float(np.max(np.abs(response.coordinates["u"]))) * exaggeration
+    figure.update_xaxes(range=[window[0], window[-1]], title_text="x from the CG [m] (car drives →)")
+    figure.update_yaxes(range=[-0.3 - span, top + 0.3 + span], title_text="z [m]", scaleanchor="x", scaleratio=1)
+    figure.update_layout(**_controls([str(k) for k in range(count)], 1000.0 / fps, [f"{t:.2f}" for t in times], "t [s] = "))
+    title = f"{response.road_name} at {3.6 * response.speed:.0f} km/h — displacements x{exaggeration:g}, playback x{playback:g}"
+    return apply_theme(figure, height=height, title=title)
+
+
+def mode(
+    vehicle: Vehicle,
+    modes: ModalAnalysis,
+    index: int,
+    *,
+    scale: float = 0.1,
+    frames_per_cycle: int = 24,
+    cycles: int = 4,
+    height: int = 420,
+) -> go.Figure:
+    """Mode ``index`` drawn on the vehicle as ``scale x shape x sin(omega t)``, animated client-side.
+
+    Parameters
+    ----------
+    scale : float
+        Displacement scale [m per unit of the normalised shape], > 0: the
+        dominant coordinate swings +/- ``scale`` (m, or rad for a pitch mode).
+    frames_per_cycle, cycles : int
+        Frames in one period, and periods in the animation.
+
+    Notes
+    -----
+    A cycle lasts the mode's real period, slowed to at least 1.2 s so that
+    wheel hop (about 9 Hz) can be followed; the title says by how much.
+    """
+    if not 0 <= index < 4:
+        raise ValueError(f"mode index must be 0 to 3, got {index!r}")
+    if not (isinstance(scale, (int, float)) and math.isfinite(scale) and scale > 0):
+        raise ValueError(f"scale must be a finite number > 0, got {scale!r}")
+    frequency = float(modes.natural_frequency_hz[index])
+    period = 1.0 / frequency
+    shown_period = max(period, 1.2)
+    shape = modes.shapes[:, index]
+    phases = np.arange(frames_per_cycle * cycles) / frames_per_cycle * 2 * np.pi
+    frames = [go.Frame(data=_frame_data(pose_xy(pose(vehicle, scale * shape * np.sin(p)))), name=str(k)) for k, p in enumerate(phases)]
+    figure = go.Figure(data=pose_traces(pose(vehicle)), frames=frames)
+    l_d, l_t = vehicle.front.cg_distance, vehicle.rear.cg_distance
+    figure.add_trace(go.Scatter(x=[-l_t - BODY_OVERHANG - 0.4, l_d + BODY_OVERHANG + 0.4], y=[0, 0], mode="lines", line=dict(color="#7f7f7f", width=2), hoverinfo="skip", showlegend=False, name="road"))
+    node = modes.node_position[index]
+    if np.isfinite(node) and -l_t - 3 < node < l_d + 3:
+        figure.add_vline(x=float(node), line=dict(color="#d62728", width=1, dash="dash"))
+        figure.add_annotation(x=float(node), y=1.0, yref="paper", text=f"node {node:+.2f} m", showarrow=False, font=dict(color="#d62728", size=11))
+    top = max(vehicle.front.tire_radius + vehicle.front.spring_free_height, vehicle.rear.tire_radius + vehicle.rear.spring_free_height) + BODY_HEIGHT
+    reach = scale * (1 + l_d + l_t)
+    figure.update_xaxes(range=[-l_t - BODY_OVERHANG - 0.6, l_d + BODY_OVERHANG + 0.6], title_text="x from the CG [m] (front →)")
+    figure.update_yaxes(range=[-0.3 - reach / 3, top + 0.2 + reach], title_text="z [m]", scaleanchor="x", scaleratio=1)
+    frame_ms = 1000.0 * shown_period / frames_per_cycle
+    figure.update_layout(**_controls([f.name for f in frames], frame_ms, [f"{p / (2 * np.pi):.2f}" for p in phases], "cycles = "))
+    slowed = f", shown {shown_period / period:.1f}x slower" if shown_period > period else ""
+    title = f"mode {index + 1}: {modes.labels[index]}, {frequency:.2f} Hz, ζ = {100 * modes.damping_ratio[index]:.2f} %{slowed}"
+    return apply_theme(figure, height=height, title=title)

@@ -1,0 +1,147 @@
+"""Figures of the frequency response (the paper's FRC, Fig. 6) and time responses (SSR, Fig. 5)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import plotly.graph_objects as go
+from plotly.subplots import make_subplots
+
+from ..frequency import FrequencyResponse
+from ..outputs import unit
+from ..time_response import TimeResponse
+from .theme import BASELINE_OPACITY, OUTPUT_COLOURS, OUTPUT_LABELS, apply_theme
+
+_QUANTITY_WORD = {"displacement": "", "velocity": " velocity", "acceleration": " acceleration"}
+
+
+def _gain_unit(name: str, quantity: str) -> str:
+    """Unit of a frequency-response gain: output unit per metre of road."""
+    return f"{unit(name, quantity)}/m"
+
+
+def frequency_response(
+    frf: FrequencyResponse,
+    outputs: Sequence[str] = ("body", "pitch", "front_wheel", "rear_wheel"),
+    *,
+    quantity: str = "displacement",
+    db: bool = False,
+    log_frequency: bool = False,
+    natural_frequencies_hz: Sequence[float] | None = None,
+    baseline: FrequencyResponse | None = None,
+    height: int = 560,
+) -> go.Figure:
+    """Amplitude and phase of the chosen outputs against frequency.
+
+    Parameters
+    ----------
+    frf : FrequencyResponse
+        From :func:`vdm.frequency_response`.
+    outputs : sequence of str
+        Output names (see :data:`vdm.OUTPUT_NAMES`).
+    quantity : {"displacement", "velocity", "acceleration"}
+    db : bool
+        Amplitude in dB (``20 log10``, 0 dB = 1 output unit per m of road) instead of linear.
+    log_frequency : bool
+        Logarithmic frequency axis.
+    natural_frequencies_hz : sequence of float, optional
+        Drawn as dashed vertical lines, so the peaks can be seen to sit on them.
+    baseline : FrequencyResponse, optional
+        A pinned design's response, drawn faintly.
+    """
+    figure = make_subplots(rows=2, cols=1, shared_xaxes=True, vertical_spacing=0.06, row_heights=[0.62, 0.38])
+    f = frf.frequency_hz
+    for response, faint in ((baseline, True), (frf, False)):
+        if response is None:
+            continue
+        for name in outputs:
+            value = response.get(name, quantity)
+            amplitude = 20 * np.log10(np.maximum(np.abs(value), 1e-300)) if db else np.abs(value)
+            gain_unit = "dB" if db else _gain_unit(name, quantity)
+            style = dict(color=OUTPUT_COLOURS[name], width=1.5 if faint else 2, dash="dot" if faint else "solid")
+            label = OUTPUT_LABELS[name] + _QUANTITY_WORD[quantity] + (" (baseline)" if faint else "")
+            common = dict(legendgroup=name + str(faint), opacity=BASELINE_OPACITY if faint else 1.0, line=style)
+            figure.add_trace(go.Scatter(x=f, y=amplitude, name=label, hovertemplate=f"%{{x:.3f}} Hz<br>%{{y:.4g}} {gain_unit}<extra>{label}</extra>", **common), row=1, col=1)
+            figure.add_trace(go.Scatter(x=f, y=np.degrees(np.unwrap(np.angle(value))), name=label, showlegend=False, hovertemplate=f"%{{x:.3f}} Hz<br>%{{y:.1f}}°<extra>{label}</extra>", **common), row=2, col=1)
+    shown = [(k, fn) for k, fn in enumerate(() if natural_frequencies_hz is None else natural_frequencies_hz, start=1) if f.size and f.min() <= fn <= f.max()]
+    for k, fn in shown:
+        for row in (1, 2):
+            figure.add_vline(x=fn, line=dict(color="#888", width=1, dash="dash"), row=row, col=1)
+        figure.add_annotation(x=np.log10(fn) if log_frequency else fn, y=1.0, yref="y domain", yshift=12 * (k % 2), text=f"f{k}", showarrow=False, yanchor="bottom", font=dict(size=11, color="#555"), row=1, col=1)
+    if shown:
+        listing = ", ".join(f"f{k} {fn:.2f}" for k, fn in shown)
+        figure.add_annotation(x=1.0, y=0.98, xref="x domain", yref="y domain", xanchor="right", yanchor="top", text=f"natural frequencies [Hz]: {listing}", showarrow=False, font=dict(size=11, color="#555"), bgcolor="rgba(255,255,255,0.8)", row=1, col=1)
+    amplitude_title = "amplitude [dB re 1 unit/m]" if db else "amplitude [output unit / m of road]"
+    figure.update_yaxes(title_text=amplitude_title, row=1, col=1)
+    figure.update_yaxes(title_text="phase [deg]", row=2, col=1)
+    figure.update_xaxes(title_text="frequency [Hz]", type="log" if log_frequency else "linear", row=2, col=1)
+    figure.update_xaxes(type="log" if log_frequency else "linear", row=1, col=1)
+    return apply_theme(figure, height=height)
+
+
+def _row_of(name: str) -> str:
+    if name.endswith("_force"):
+        return "force"
+    return "angle" if name == "pitch" else "linear"
+
+
+def time_response(
+    response: TimeResponse,
+    outputs: Sequence[str] = ("body", "pitch", "front_body", "rear_body"),
+    *,
+    quantity: str = "displacement",
+    against: str = "time",
+    baseline: TimeResponse | None = None,
+    height: int | None = None,
+) -> go.Figure:
+    """The chosen outputs against time (or distance), one row per kind of unit.
+
+    Rows: linear outputs [m, m/s or m/s^2], pitch [rad ...], forces [N], each
+    present only if an output of its kind is chosen. Displacements are in mm
+    and mrad for legibility; the hover text gives the unit.
+
+    Parameters
+    ----------
+    response : TimeResponse
+        From :func:`vdm.steady_state_response` or :func:`vdm.simulate`.
+    outputs : sequence of str
+    quantity : {"displacement", "velocity", "acceleration"}
+        Forces are always plotted as forces.
+    against : {"time", "distance"}
+        Horizontal axis: time [s] or distance of the front axle [m].
+    baseline : TimeResponse, optional
+        A pinned design's response, drawn faintly.
+    """
+    if against not in ("time", "distance"):
+        raise ValueError(f"against must be 'time' or 'distance', got {against!r}")
+    kinds = [kind for kind in ("linear", "angle", "force") if any(_row_of(n) == kind for n in outputs)] or ["linear"]
+    figure = make_subplots(rows=len(kinds), cols=1, shared_xaxes=True, vertical_spacing=0.05)
+    for result, faint in ((baseline, True), (response, False)):
+        if result is None:
+            continue
+        x = result.time if against == "time" else result.distance
+        for name in outputs:
+            q = "displacement" if name.endswith("_force") else quantity
+            values = result.get(name, q)
+            base_unit = unit(name, q)
+            factor, shown_unit = (1000.0, {"m": "mm", "rad": "mrad"}[base_unit]) if base_unit in ("m", "rad") else (1.0, base_unit)
+            label = OUTPUT_LABELS[name] + ("" if name.endswith("_force") else _QUANTITY_WORD[q]) + (" (baseline)" if faint else "")
+            figure.add_trace(
+                go.Scatter(
+                    x=x, y=factor * values, name=label, legendgroup=name + str(faint),
+                    line=dict(color=OUTPUT_COLOURS[name], width=1.2 if faint else 1.6, dash="dot" if faint else "solid"),
+                    opacity=BASELINE_OPACITY if faint else 1.0,
+                    hovertemplate=f"%{{x:.3f}}<br>%{{y:.4g}} {shown_unit}<extra>{label}</extra>",
+                ),
+                row=kinds.index(_row_of(name)) + 1, col=1,
+            )
+    titles = {
+        "linear": {"displacement": "[mm]", "velocity": "[m/s]", "acceleration": "[m/s²]"}[quantity],
+        "angle": {"displacement": "pitch [mrad]", "velocity": "pitch [rad/s]", "acceleration": "pitch [rad/s²]"}[quantity],
+        "force": "force per wheel [N]",
+    }
+    for row, kind in enumerate(kinds, start=1):
+        figure.update_yaxes(title_text=titles[kind], row=row, col=1)
+    figure.update_xaxes(title_text="time [s]" if against == "time" else "distance of front axle [m]", row=len(kinds), col=1)
+    return apply_theme(figure, height=height or 220 + 170 * len(kinds))
