@@ -17,7 +17,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 dashboard: $(STAMP)
-	$(PY) -m vdm report
+	$(PY) -m vdm serve
 
 report: $(STAMP)
 	$(PY) -m vdm report

@@ -9,8 +9,11 @@ from .statics import static_deflection
 __all__ = ["table_ii", "format_table_ii"]
 
 
-def table_ii(vehicle: Vehicle) -> dict:
+def table_ii(vehicle: Vehicle, modes=None, statics=None) -> dict:
     """Table II's twelve numbers in the paper's display units.
+
+    ``modes`` and ``statics`` may be passed when already computed for ``vehicle``
+    (the dashboard's session does), to avoid computing them again.
 
     Returns
     -------
@@ -19,8 +22,8 @@ def table_ii(vehicle: Vehicle) -> dict:
         (4 floats, %), ``mode_labels`` (4 str) and ``static_deflection_mm``
         (dict: ``front_spring``, ``rear_spring``, ``front_tire``, ``rear_tire``; mm per wheel).
     """
-    modes = modal_analysis(vehicle)
-    statics = static_deflection(vehicle)
+    modes = modes or modal_analysis(vehicle)
+    statics = statics or static_deflection(vehicle)
     return {
         "natural_frequency_hz": [float(f) for f in modes.natural_frequency_hz],
         "modal_damping_percent": [float(100 * z) for z in modes.damping_ratio],

@@ -58,10 +58,10 @@ class Screen:
 
         @guarded(self.report)
         def run():
+            self.message.value = ""
             self.render()
             self.stale = False
             self.renders += 1
-            self.message.value = ""
 
         run()
 

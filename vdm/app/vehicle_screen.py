@@ -129,7 +129,8 @@ class VehicleScreen(Screen):
     def render(self) -> None:
         vehicle = self.session.vehicle
         show_figure(self.figure, schematic(vehicle, height=400))
-        self.table.value = table_html(table_ii(vehicle), self.session.statics())
+        statics = self.session.statics()
+        self.table.value = table_html(table_ii(vehicle, self.session.modes(), statics), statics)
         payload = base64.b64encode(vehicle.to_json().encode()).decode()
         self.download.value = f'<a download="vdm-vehicle.json" href="data:application/json;base64,{payload}" style="margin:0 8px">⤓ Save design (JSON)</a>'
 

@@ -16,6 +16,7 @@ log = logging.getLogger("vdm.app")
 
 ERROR_STYLE = "color:#b00020;font-size:12px;"
 LABEL_WIDTH = "200px"
+FIGURE_WIDGET_WIDTH = 1150  # px
 
 
 def error_html(message: str) -> str:
@@ -185,3 +186,5 @@ def sync_figure_widget(widget: go.FigureWidget, figure: go.Figure) -> None:
             widget.data = []
             widget.add_traces(list(new_traces))
         widget.layout = figure.layout
+        # an anywidget FigureWidget does not follow its container's width (plotly.py #5208)
+        widget.layout.width = FIGURE_WIDGET_WIDTH

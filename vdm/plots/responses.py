@@ -68,7 +68,7 @@ def frequency_response(
     for k, fn in shown:
         for row in (1, 2):
             figure.add_vline(x=fn, line=dict(color="#888", width=1, dash="dash"), row=row, col=1)
-        figure.add_annotation(x=np.log10(fn) if log_frequency else fn, y=1.0, yref="y domain", yshift=12 * (k % 2), text=f"f{k}", showarrow=False, yanchor="bottom", font=dict(size=11, color="#555"), row=1, col=1)
+        figure.add_annotation(x=np.log10(fn) if log_frequency else fn, y=1.0, yref="y domain", yshift=-12 * (k % 2), text=f"f{k}", showarrow=False, yanchor="top", xshift=8, font=dict(size=11, color="#555"), row=1, col=1)
     if shown:
         listing = ", ".join(f"f{k} {fn:.2f}" for k, fn in shown)
         figure.add_annotation(x=1.0, y=0.98, xref="x domain", yref="y domain", xanchor="right", yanchor="top", text=f"natural frequencies [Hz]: {listing}", showarrow=False, font=dict(size=11, color="#555"), bgcolor="rgba(255,255,255,0.8)", row=1, col=1)

@@ -1,0 +1,74 @@
+"""Start and stop the servers the browser tests and benchmarks drive (Voila, JupyterLab)."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update", "--no-first-run", "--disable-sync"]
+LOCAL_PREFIXES = ("http://localhost", "http://127.0.0.1", "ws://localhost", "ws://127.0.0.1", "data:", "blob:", "about:")
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_for_port(port: int, process: subprocess.Popen, timeout: float = 120.0) -> None:
+    """Wait until the port accepts (a GET would start a kernel, DESIGN.md)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if process.poll() is not None:
+            raise RuntimeError(f"server exited with status {process.returncode}")
+        with contextlib.suppress(OSError), socket.create_connection(("127.0.0.1", port), timeout=1):
+            return
+        time.sleep(0.2)
+    raise TimeoutError(f"nothing listens on port {port} after {timeout} s")
+
+
+@contextlib.contextmanager
+def running(command: list[str], port: int, env: dict | None = None, log: Path | None = None, cwd: Path | None = None):
+    """Run a server (stdin closed, DESIGN.md), wait for its port, stop it afterwards."""
+    log_file = open(log, "w") if log else subprocess.DEVNULL
+    process = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=log_file, stderr=subprocess.STDOUT, env=env, cwd=cwd, start_new_session=True)
+    try:
+        wait_for_port(port, process)
+        yield process
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, 15)
+        try:
+            process.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            os.killpg(process.pid, 9)
+        if log:
+            log_file.close()
+
+
+@contextlib.contextmanager
+def voila(notebook: Path | None = None, port: int | None = None, log: Path | None = None):
+    """Voila with the project's own configuration (:func:`vdm.serve.voila_command`)."""
+    from vdm.serve import NOTEBOOK, voila_command, voila_environment
+
+    port = port or free_port()
+    with running(voila_command(port, "localhost", notebook or NOTEBOOK), port, voila_environment(), log):
+        yield f"http://localhost:{port}/"
+
+
+def launch_chromium(playwright):
+    """Debian's Chromium under Playwright; a missing browser is an error, never a skip."""
+    if not Path(CHROMIUM).exists():
+        raise RuntimeError(f"Chromium not found at {CHROMIUM}: install it with `apt-get install -y chromium` (make test does)")
+    return playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+
+
+def python() -> str:
+    return sys.executable

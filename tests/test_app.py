@@ -1,0 +1,204 @@
+"""The dashboard's screens without a browser: controls change the model inputs and the
+figure data (checked numerically against the model, as ROSS does); bad values show the
+model's message and keep the last figures; each result is computed once per change."""
+
+import base64
+import datetime
+
+import numpy as np
+import pytest
+
+
+import vdm  # noqa: E402
+from vdm import roads  # noqa: E402
+from vdm.app import Dashboard  # noqa: E402
+
+
+@pytest.fixture()
+def dashboard():
+    board = Dashboard()
+    board.screens[4].threaded = False  # build animations synchronously in tests
+    return board
+
+
+def upload(name, content: bytes):
+    """A FileUpload value as the browser sends it."""
+    return ({"name": name, "type": "", "size": len(content), "content": memoryview(content), "last_modified": datetime.datetime(2026, 1, 1)},)
+
+
+def screen(board, title):
+    board.select(title)
+    return next(s for s in board.screens if s.title == title)
+
+
+def plotted(output):
+    """The plotly spec shown in an Output widget."""
+    (item,) = output.outputs
+    return item["data"]["application/vnd.plotly.v1+json"]
+
+
+def values(data):
+    """A plotly JSON array: a list, or plotly 6's typed array ``{"dtype", "bdata"}``."""
+    if isinstance(data, dict):
+        return np.frombuffer(base64.b64decode(data["bdata"]), dtype=data["dtype"])
+    return np.array(data, dtype=float)
+
+
+def test_default_session_is_the_paper(dashboard):
+    assert dashboard.session.vehicle == vdm.presets.paper()
+    assert dashboard.session.road.parameters == roads.gillespie().parameters
+
+
+def test_vehicle_control_changes_model_table_and_schematic(dashboard):
+    vehicle_screen = screen(dashboard, "Vehicle")
+    before = plotted(vehicle_screen.figure)
+    vehicle_screen.controls[("front", "spring_stiffness")].text.value = 20.0  # kN/m per wheel
+    vehicle = dashboard.session.vehicle
+    assert vehicle.front.spring_stiffness == 20e3
+    expected = vdm.modal_analysis(vehicle).natural_frequency_hz
+    for f in expected:
+        assert f"{f:.2f}" in vehicle_screen.table.value
+    body = plotted(vehicle_screen.figure)["data"][0]
+    expected_body = vdm.plots.pose(vehicle).body
+    np.testing.assert_allclose(values(body["y"]), np.array(expected_body[1], dtype=float))
+    assert not np.allclose(values(body["y"]), values(before["data"][0]["y"]))
+
+
+def test_invalid_value_shows_the_message_and_keeps_the_figures(dashboard):
+    vehicle_screen = screen(dashboard, "Vehicle")
+    good_vehicle, good_figure, good_table = dashboard.session.vehicle, vehicle_screen.figure.outputs, vehicle_screen.table.value
+    control = vehicle_screen.controls[("body", "mass")]
+    control.text.value = -5.0
+    assert "Vehicle.mass must be &gt; 0 kg, got -5.0 kg" in control.error.value
+    assert dashboard.session.vehicle is good_vehicle
+    assert vehicle_screen.figure.outputs is good_figure and vehicle_screen.table.value == good_table
+    wheels = vehicle_screen.controls[("rear", "wheels")]
+    wheels.text.value = 1.5
+    assert "Axle.wheels must be a positive integer" in wheels.error.value
+    control.text.value = 1600.0  # a good value clears the message
+    assert control.error.value == "" and dashboard.session.vehicle.mass == 1600.0
+
+
+def test_typed_value_beyond_the_slider_widens_it_rather_than_clamping(dashboard):
+    control = screen(dashboard, "Vehicle").controls[("body", "mass")]
+    control.text.value = 9000.0
+    assert control.slider.max >= 9000.0 and control.slider.value == 9000.0
+    assert dashboard.session.vehicle.mass == 9000.0
+
+
+def test_presets_reset_and_json_round_trip(dashboard):
+    vehicle_screen = screen(dashboard, "Vehicle")
+    vehicle_screen.preset.value = "suv"
+    assert dashboard.session.vehicle == vdm.presets.suv()
+    assert vehicle_screen.controls[("front", "spring_stiffness")].value == pytest.approx(29.4)
+    vehicle_screen.controls[("body", "mass")].text.value = 2500.0
+    vehicle_screen.reset.click()
+    assert dashboard.session.vehicle == vdm.presets.suv()
+    assert "data:application/json;base64," in vehicle_screen.download.value
+    content = vdm.presets.light_truck().to_json().encode()
+    vehicle_screen.upload.value = upload("truck.json", content)
+    assert dashboard.session.vehicle == vdm.presets.light_truck()
+    bad = b'{"mass": 1}'
+    vehicle_screen.upload.value = upload("bad.json", bad)
+    assert "bad.json" in vehicle_screen.file_message.value and "missing" in vehicle_screen.file_message.value
+    assert dashboard.session.vehicle == vdm.presets.light_truck()
+
+
+def test_time_response_figure_is_the_model_response(dashboard):
+    time_screen = screen(dashboard, "Time response")
+    time_screen.speed.text.value = 36.0  # km/h
+    assert dashboard.session.speed == pytest.approx(10.0)
+    expected = vdm.steady_state_response(vdm.presets.paper(), dashboard.session.road, 10.0)
+    trace = time_screen.figure.data[0]
+    np.testing.assert_allclose(trace.x, expected.time)
+    np.testing.assert_allclose(trace.y, 1000 * expected.get("body"))
+    assert "RMS" in time_screen.stats.value
+    time_screen.quantity.value = "acceleration"
+    np.testing.assert_allclose(time_screen.figure.data[0].y, expected.get("body", "acceleration"))
+    time_screen.speed.text.value = 0.0
+    assert "speed must be a finite number &gt; 0" in time_screen.speed.error.value
+    np.testing.assert_allclose(time_screen.figure.data[0].y, expected.get("body", "acceleration"))
+
+
+def test_transient_on_an_event_road(dashboard):
+    track = screen(dashboard, "Track")
+    track.kind.value = "bump"
+    assert isinstance(dashboard.session.road, roads.EventRoad)
+    time_screen = screen(dashboard, "Time response")
+    assert "transient" in time_screen.note.value
+    expected = vdm.simulate(dashboard.session.vehicle, dashboard.session.road, dashboard.session.speed, dashboard.session.default_duration())
+    np.testing.assert_allclose(time_screen.figure.data[0].y, 1000 * expected.get("body"))
+
+
+def test_frequency_response_figure_and_excitation(dashboard):
+    frequency_screen = screen(dashboard, "Frequency response")
+    frequency_screen.excitation.value = "road"
+    frf = vdm.frequency_response(vdm.presets.paper(), np.linspace(0, 20, 1200), "road", speed=dashboard.session.speed)
+    np.testing.assert_allclose(frequency_screen.figure.data[0].y, np.abs(frf.get("body")))
+    frequency_screen.amplitude_axis.value = True
+    np.testing.assert_allclose(frequency_screen.figure.data[0].y, 20 * np.log10(np.abs(frf.get("body"))))
+    shapes = [s.x0 for s in frequency_screen.figure.layout.shapes]
+    for f in vdm.modal_analysis(vdm.presets.paper()).natural_frequency_hz:
+        assert any(abs(x - f) < 1e-9 for x in shapes)
+
+
+def test_track_screen_profile_psd_and_bad_input(dashboard):
+    track = screen(dashboard, "Track")
+    profile = plotted(track.profile)["data"][0]
+    road = dashboard.session.road
+    np.testing.assert_allclose(values(profile["y"]) / 1000, road(values(profile["x"])), atol=1e-12)
+    assert plotted(track.spectrum)["layout"]["xaxis"]["type"] == "log"
+    track.controls["gillespie"]["harmonics"].text.value = 0.0
+    assert "harmonics must be an integer from 1 to 10,000" in track.message.value
+    assert dashboard.session.road is road
+    bad = b"distance,elevation\n0,0\n1,oops\n"
+    track.kind.value = "csv"
+    track.upload.value = upload("road.csv", bad)
+    assert "line 3" in track.message.value and dashboard.session.road is road
+    good = b"0,0\n1,0.01\n2,0\n"
+    track.upload.value = upload("ok.csv", good)
+    assert isinstance(dashboard.session.road, roads.SampledRoad)
+
+
+def test_animation_has_frames_and_refuses_too_many(dashboard):
+    animation = screen(dashboard, "Animation")
+    spec = plotted(animation.figure)
+    expected = int(4 * 20 / 0.5) + 1  # max time 4 s at 20 fps, playback 0.5
+    assert len(spec["frames"]) == expected
+    animation.max_time.text.value = 30.0  # cut to the 5 s ride: 201 frames
+    assert len(plotted(animation.figure)["frames"]) == 201
+    animation.fps.text.value = 60.0  # 601 frames: refused
+    assert "at most 600 are allowed" in animation.message.value
+    assert len(plotted(animation.figure)["frames"]) == 201  # the last good animation stays
+
+
+def test_modes_screen_table_and_animation(dashboard):
+    modes_screen = screen(dashboard, "Modes")
+    assert "9.144" in modes_screen.table.value and "bounce" in modes_screen.table.value
+    modes_screen.choice.value = 1
+    spec = plotted(modes_screen.figure)
+    assert spec["layout"]["title"]["text"].startswith("mode 2: pitch")
+    assert len(spec["frames"]) == 96
+
+
+def test_results_are_computed_once_per_change(dashboard):
+    for title in ("Vehicle", "Time response", "Frequency response", "Modes"):
+        screen(dashboard, title)
+    session = dashboard.session
+    before = session.computations
+    screen(dashboard, "Vehicle").controls[("body", "pitch_inertia")].text.value = 2600.0
+    after_vehicle = session.computations
+    assert after_vehicle - before == 2  # modes and statics for the new vehicle, once
+    for title in ("Time response", "Frequency response", "Modes", "Vehicle"):
+        screen(dashboard, title)
+    # one time response and one frequency response more; the modes are reused
+    assert session.computations - after_vehicle == 2
+
+
+def test_a_hidden_screen_waits_until_shown(dashboard):
+    modes_screen = screen(dashboard, "Modes")
+    renders = modes_screen.renders
+    screen(dashboard, "Vehicle").controls[("body", "mass")].text.value = 1400.0
+    assert modes_screen.renders == renders and modes_screen.stale
+    screen(dashboard, "Modes")
+    assert modes_screen.renders == renders + 1

@@ -1,0 +1,119 @@
+"""The dashboard in a real browser: Debian's Chromium driven by Playwright against a
+Voila server started here with the project's configuration. These tests fail (never
+skip) when Chromium is missing. Screenshots of every screen go to docs/screenshots/."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from servers import LOCAL_PREFIXES, launch_chromium, voila
+
+import playwright.sync_api as playwright_api  # noqa: E402 - a missing test extra must fail, not skip
+
+SCREENSHOTS = Path(__file__).resolve().parent.parent / "docs" / "screenshots"
+TABS = ["Vehicle", "Track", "Time response", "Frequency response", "Animation", "Modes"]
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    with voila(log=tmp_path_factory.mktemp("voila") / "voila.log") as url:
+        yield url
+
+
+@pytest.fixture(scope="module")
+def browser():
+    with playwright_api.sync_playwright() as p:
+        browser = launch_chromium(p)
+        yield browser
+        browser.close()
+
+
+@pytest.fixture(scope="module")
+def page(server, browser):
+    """One page visited once (every visit starts a kernel): requests recorded."""
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    page.requests = []
+    page.on("request", lambda request: page.requests.append(request.url))
+    page.goto(server, wait_until="commit", timeout=120_000)
+    page.wait_for_selector(".js-plotly-plot", timeout=120_000)
+    yield page
+    page.close()
+
+
+def open_tab(page, title):
+    page.locator(".lm-TabBar-tab", has_text=title).first.click()
+    panel = page.locator(".lm-TabPanel-stackedpanel > .widget-box:not(.lm-mod-hidden), .jupyter-widget-TabPanel > .widget-box:not(.lm-mod-hidden)")
+    return panel
+
+
+def visible_plots(page):
+    return page.locator(".js-plotly-plot:visible")
+
+
+def trace_y(page, index=0):
+    """First numbers of trace 0 of the visible plot ``index``, read from plotly's own data."""
+    return page.evaluate(
+        """(index) => { const gd = [...document.querySelectorAll('.js-plotly-plot')].filter(e => e.offsetParent !== null)[index];
+                       const y = gd.data[0].y; return Array.from(y).slice(0, 50); }""",
+        index,
+    )
+
+
+def test_every_tab_shows_its_figures_and_screenshots(page):
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    for title in TABS:
+        open_tab(page, title)
+        visible_plots(page).first.wait_for(timeout=60_000)
+        page.wait_for_timeout(1500)
+        assert visible_plots(page).count() >= 1, title
+        page.screenshot(path=str(SCREENSHOTS / f"{title.lower().replace(' ', '-')}.png"), full_page=True)
+    open_tab(page, "Vehicle")
+    assert "Table II" in page.inner_text("body")
+    assert "0.91" in page.inner_text("body") and "9.14" in page.inner_text("body")
+
+
+def test_changing_speed_changes_the_plotted_data(page):
+    open_tab(page, "Time response")
+    visible_plots(page).first.wait_for(timeout=60_000)
+    before = trace_y(page)
+    speed = page.locator(".widget-text:visible input").first
+    speed.fill("50")
+    speed.press("Enter")
+    page.wait_for_function(
+        """(before) => { const gd = [...document.querySelectorAll('.js-plotly-plot')].filter(e => e.offsetParent !== null)[0];
+                        const y = Array.from(gd.data[0].y).slice(0, 50); return JSON.stringify(y) !== JSON.stringify(before); }""",
+        arg=before, timeout=30_000,
+    )
+    assert trace_y(page) != before
+
+
+def test_animation_play_changes_frames(page):
+    open_tab(page, "Animation")
+    visible_plots(page).first.wait_for(timeout=60_000)
+    page.wait_for_timeout(1000)
+    first = trace_y(page)
+    page.locator(".js-plotly-plot:visible .updatemenu-button", has_text="Play").first.click()
+    page.wait_for_timeout(1500)
+    later = trace_y(page)
+    assert later != first
+
+
+def test_invalid_value_shows_the_message_in_the_page(page):
+    open_tab(page, "Vehicle")
+    mass = page.locator(".widget-text:visible input").first
+    mass.fill("-5")
+    mass.press("Enter")
+    page.wait_for_selector(".vdm-error:visible", timeout=30_000)
+    assert "Vehicle.mass must be > 0 kg" in page.inner_text("body")
+    mass.fill("1500")
+    mass.press("Enter")
+
+
+def test_no_request_leaves_localhost_and_no_source_or_traceback(page):
+    outside = [url for url in page.requests if not url.startswith(LOCAL_PREFIXES)]
+    assert outside == []
+    text = page.content()
+    assert "Traceback" not in text
+    assert "import vdm.app" not in text and "vdm.app.build()" not in text
