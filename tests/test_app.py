@@ -21,6 +21,12 @@ def dashboard():
     return board
 
 
+def assert_shown(shown, expected):
+    """Live-figure data are rounded to 7 significant digits of the trace's peak (display_precision)."""
+    expected = np.asarray(expected, dtype=float)
+    np.testing.assert_allclose(np.asarray(shown, dtype=float), expected, rtol=0, atol=5e-7 * np.max(np.abs(expected)))
+
+
 def upload(name, content: bytes):
     """A FileUpload value as the browser sends it."""
     return ({"name": name, "type": "", "size": len(content), "content": memoryview(content), "last_modified": datetime.datetime(2026, 1, 1)},)
@@ -110,14 +116,14 @@ def test_time_response_figure_is_the_model_response(dashboard):
     assert dashboard.session.speed == pytest.approx(10.0)
     expected = vdm.steady_state_response(vdm.presets.paper(), dashboard.session.road, 10.0)
     trace = time_screen.figure.data[0]
-    np.testing.assert_allclose(trace.x, expected.time)
-    np.testing.assert_allclose(trace.y, 1000 * expected.get("body"))
+    assert_shown(trace.x, expected.time)
+    assert_shown(trace.y, 1000 * expected.get("body"))
     assert "RMS" in time_screen.stats.value
     time_screen.quantity.value = "acceleration"
-    np.testing.assert_allclose(time_screen.figure.data[0].y, expected.get("body", "acceleration"))
+    assert_shown(time_screen.figure.data[0].y, expected.get("body", "acceleration"))
     time_screen.speed.text.value = 0.0
     assert "speed must be a finite number &gt; 0" in time_screen.speed.error.value
-    np.testing.assert_allclose(time_screen.figure.data[0].y, expected.get("body", "acceleration"))
+    assert_shown(time_screen.figure.data[0].y, expected.get("body", "acceleration"))
 
 
 def test_transient_on_an_event_road(dashboard):
@@ -127,16 +133,16 @@ def test_transient_on_an_event_road(dashboard):
     time_screen = screen(dashboard, "Time response")
     assert "transient" in time_screen.note.value
     expected = vdm.simulate(dashboard.session.vehicle, dashboard.session.road, dashboard.session.speed, dashboard.session.default_duration())
-    np.testing.assert_allclose(time_screen.figure.data[0].y, 1000 * expected.get("body"))
+    assert_shown(time_screen.figure.data[0].y, 1000 * expected.get("body"))
 
 
 def test_frequency_response_figure_and_excitation(dashboard):
     frequency_screen = screen(dashboard, "Frequency response")
     frequency_screen.excitation.value = "road"
     frf = vdm.frequency_response(vdm.presets.paper(), np.linspace(0, 20, 1200), "road", speed=dashboard.session.speed)
-    np.testing.assert_allclose(frequency_screen.figure.data[0].y, np.abs(frf.get("body")))
+    assert_shown(frequency_screen.figure.data[0].y, np.abs(frf.get("body")))
     frequency_screen.amplitude_axis.value = True
-    np.testing.assert_allclose(frequency_screen.figure.data[0].y, 20 * np.log10(np.abs(frf.get("body"))))
+    assert_shown(frequency_screen.figure.data[0].y, 20 * np.log10(np.abs(frf.get("body"))))
     shapes = [s.x0 for s in frequency_screen.figure.layout.shapes]
     for f in vdm.modal_analysis(vdm.presets.paper()).natural_frequency_hz:
         assert any(abs(x - f) < 1e-9 for x in shapes)

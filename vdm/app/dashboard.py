@@ -5,11 +5,11 @@ from __future__ import annotations
 import ipywidgets as w
 
 from .motion_screens import AnimationScreen, ModesScreen
-from .response_screens import FrequencyScreen, TimeScreen, speed_control
+from .response_screens import FrequencyScreen, ResponseScreen, TimeScreen, speed_control
 from .session import Session
 from .track_screen import TrackScreen
 from .vehicle_screen import VehicleScreen
-from .widgets import guarded
+from .widgets import SharedFigure, guarded
 
 STYLE = """
 <style>
@@ -29,11 +29,12 @@ class Dashboard:
     def __init__(self, session: Session | None = None):
         self.session = session or Session()
         speed = speed_control(self.session)
+        self.live_figure = live_figure = SharedFigure()  # created once; the two response screens take turns
         self.screens = [
             VehicleScreen(self.session),
             TrackScreen(self.session),
-            TimeScreen(self.session, speed),
-            FrequencyScreen(self.session, speed),
+            TimeScreen(self.session, speed, live_figure),
+            FrequencyScreen(self.session, speed, live_figure),
             AnimationScreen(self.session),
             ModesScreen(self.session),
         ]
@@ -44,7 +45,7 @@ class Dashboard:
         self.message = w.HTML()
         header = w.HTML(STYLE + "<div class='vdm-title'>vdm — vertical dynamics of a two-axle vehicle</div>"
                         "<small>4-DOF pitch-plane model of the VDM paper: body bounce and pitch, front and rear wheel hop.</small>")
-        self.widget = w.VBox([header, self.message, self.tabs])
+        self.widget = w.VBox([header, self.message, self.tabs, live_figure.box])
         self.tabs.selected_index = 0
         self.screens[0].show()
 
@@ -54,8 +55,10 @@ class Dashboard:
             for index, screen in enumerate(self.screens):
                 if index != change["new"]:
                     screen.hide()
-            if change["new"] is not None:
-                self.screens[change["new"]].show()
+            selected = self.screens[change["new"]] if change["new"] is not None else None
+            self.live_figure.set_visible(isinstance(selected, ResponseScreen))
+            if selected is not None:
+                selected.show()
 
         switch()
 

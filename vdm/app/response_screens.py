@@ -14,9 +14,10 @@ import plotly.graph_objects as go
 
 from ..outputs import FORCE_OUTPUTS, OUTPUT_NAMES, unit
 from ..plots import frequency_response, time_response
+from ..plots.responses import frequency_series, time_series
 from ..plots.theme import OUTPUT_LABELS
 from .screen import Screen
-from .widgets import NumberControl, sync_figure_widget
+from .widgets import NumberControl, SharedFigure
 
 QUANTITY_OPTIONS = [("displacement", "displacement"), ("velocity", "velocity"), ("acceleration", "acceleration")]
 
@@ -41,14 +42,33 @@ def _output_picker(default, options=OUTPUT_NAMES, rows=8):
     return w.SelectMultiple(options=[(OUTPUT_LABELS[n], n) for n in options], value=tuple(default), rows=rows, description="outputs", layout=w.Layout(width="360px"))
 
 
-class TimeScreen(Screen):
+class ResponseScreen(Screen):
+    """A screen drawing into the shared live figure (shown under the tabs), with the shared speed control."""
+
+    def __init__(self, session, speed: NumberControl, figure: SharedFigure):
+        super().__init__(session)
+        self.speed, self.shared = speed, figure
+
+    @property
+    def figure(self) -> go.FigureWidget:
+        return self.shared.widget
+
+    def show(self) -> None:
+        if self.built and self.shared.owner is not self:
+            self.stale = True  # the shared figure shows the other screen's plot
+        super().show()
+
+    def draw(self, key, series, make_figure) -> None:
+        """Update the data only if ``key`` (all but the data) is unchanged, else draw ``make_figure()``."""
+        if not self.shared.update_data(self, key, series):
+            self.shared.show(self, make_figure(), key)
+
+
+class TimeScreen(ResponseScreen):
     """Steady state or transient; outputs; quantity; against time or distance; RMS and peak."""
 
     title = "Time response"
 
-    def __init__(self, session, speed: NumberControl):
-        super().__init__(session)
-        self.speed = speed
 
     def build(self):
         self.mode = w.ToggleButtons(options=[("steady state", "steady_state"), ("transient from rest", "transient")], value=self.session.time_mode, description="response")
@@ -60,10 +80,9 @@ class TimeScreen(Screen):
         for control in (self.outputs, self.quantity, self.against):
             control.observe(lambda _: self.refresh(), names="value")
         self.note = w.HTML()
-        self.figure = go.FigureWidget()
         self.stats = w.HTML()
         left = w.VBox([self.speed.box, self.mode, self.duration.box, self.quantity, self.against, self.note])
-        return [w.HBox([left, self.outputs], layout=w.Layout(flex_flow="row wrap")), self.message, self.figure, self.stats]
+        return [w.HBox([left, self.outputs], layout=w.Layout(flex_flow="row wrap")), self.message, self.stats]
 
     @staticmethod
     def _duration(value):
@@ -80,8 +99,9 @@ class TimeScreen(Screen):
         else:
             self.note.value = ""
         self.current = (response, outputs, self.quantity.value)
-        figure = time_response(response, outputs, quantity=self.quantity.value, against=self.against.value, height=None)
-        sync_figure_widget(self.figure, figure)
+        options = dict(quantity=self.quantity.value, against=self.against.value)
+        key = (tuple(outputs), options["quantity"], options["against"], response.kind)
+        self.draw(key, time_series(response, outputs, **options), lambda: time_response(response, outputs, **options))
         self.stats.value = stats_html(response, outputs, self.quantity.value)
 
 
@@ -109,15 +129,12 @@ EXCITATION_OPTIONS = [
 ]
 
 
-class FrequencyScreen(Screen):
+class FrequencyScreen(ResponseScreen):
     """Excitation, outputs, quantity, lin/log frequency, linear/dB amplitude; natural frequencies marked."""
 
     title = "Frequency response"
     depends_on = frozenset({"vehicle", "speed"})
 
-    def __init__(self, session, speed: NumberControl):
-        super().__init__(session)
-        self.speed = speed
 
     def build(self):
         self.excitation = w.Dropdown(options=EXCITATION_OPTIONS, value="in_phase", description="excitation", layout=w.Layout(width="420px"))
@@ -128,10 +145,9 @@ class FrequencyScreen(Screen):
         self.max_frequency = NumberControl("highest frequency", "Hz", 20, 2, 100, 1, apply=self._max_frequency)
         for control in (self.excitation, self.outputs, self.quantity, self.frequency_axis, self.amplitude_axis):
             control.observe(lambda _: self.refresh(), names="value")
-        self.figure = go.FigureWidget()
         self.peaks = w.HTML()
         left = w.VBox([self.excitation, self.speed.box, self.quantity, self.frequency_axis, self.amplitude_axis, self.max_frequency.box])
-        return [w.HBox([left, self.outputs], layout=w.Layout(flex_flow="row wrap")), self.message, self.figure, self.peaks]
+        return [w.HBox([left, self.outputs], layout=w.Layout(flex_flow="row wrap")), self.message, self.peaks]
 
     def _max_frequency(self, value):
         if not 0 < value <= 1000:
@@ -143,11 +159,10 @@ class FrequencyScreen(Screen):
         outputs = [n for n in self.outputs.value if not (n in FORCE_OUTPUTS and self.quantity.value != "displacement")] or ["body"]
         frf = session.frequency_response(self.excitation.value, self.max_frequency.si_value())
         modes = session.modes()
-        figure = frequency_response(
-            frf, outputs, quantity=self.quantity.value, db=self.amplitude_axis.value, log_frequency=self.frequency_axis.value,
-            natural_frequencies_hz=modes.natural_frequency_hz,
-        )
-        sync_figure_widget(self.figure, figure)
+        options = dict(quantity=self.quantity.value, db=self.amplitude_axis.value)
+        key = (tuple(outputs), options["quantity"], options["db"], self.frequency_axis.value, tuple(modes.natural_frequency_hz), frf.frequency_hz[-1])
+        self.draw(key, frequency_series(frf, outputs, **options), lambda: frequency_response(
+            frf, outputs, log_frequency=self.frequency_axis.value, natural_frequencies_hz=modes.natural_frequency_hz, **options))
         self.current = (frf, outputs, self.quantity.value)
         rows = []
         for name in outputs:

@@ -10,13 +10,14 @@ import math
 from typing import Callable
 
 import ipywidgets as w
+import numpy as np
 import plotly.graph_objects as go
 
 log = logging.getLogger("vdm.app")
 
 ERROR_STYLE = "color:#b00020;font-size:12px;"
 LABEL_WIDTH = "200px"
-FIGURE_WIDGET_WIDTH = 1150  # px
+FIGURE_WIDGET_WIDTH = 1150  # px, see SharedFigure.show
 
 
 def error_html(message: str) -> str:
@@ -168,23 +169,95 @@ def show_figure(output: w.Output, figure: go.Figure) -> None:
     output.outputs = (figure_bundle(figure),)
 
 
-def sync_figure_widget(widget: go.FigureWidget, figure: go.Figure) -> None:
-    """Make a live ``FigureWidget`` show ``figure``, in one batch update.
+#: Significant digits kept in live-figure data, relative to each array's largest value.
+DISPLAY_DIGITS = 7
 
-    Same trace count and types: the traces are updated in place (fast path,
-    only changed properties travel); otherwise the traces are replaced.
+
+def display_precision(values):
+    """``values`` rounded to :data:`DISPLAY_DIGITS` significant digits of their largest magnitude.
+
+    The live figure's data travels as JSON text: rounding what no screen can
+    show roughly halves each update. Relative error at most 5e-7 of the peak.
     """
-    new_traces = figure.data
-    same_shape = len(widget.data) == len(new_traces) and all(a.type == b.type for a, b in zip(widget.data, new_traces))
-    with widget.batch_update():
-        if same_shape:
-            for old, new in zip(widget.data, new_traces):
-                spec = new.to_plotly_json()
-                spec.pop("type", None)
-                old.update(spec, overwrite=True)
-        else:
-            widget.data = []
-            widget.add_traces(list(new_traces))
-        widget.layout = figure.layout
-        # an anywidget FigureWidget does not follow its container's width (plotly.py #5208)
-        widget.layout.width = FIGURE_WIDGET_WIDTH
+    values = np.asarray(values, dtype=float)
+    finite = np.abs(values[np.isfinite(values)])
+    peak = float(finite.max()) if finite.size else 0.0
+    if peak == 0.0 or not np.isfinite(peak):
+        return values
+    decimals = DISPLAY_DIGITS - 1 - int(np.floor(np.log10(peak)))
+    return np.round(values, decimals)
+
+
+class SharedFigure:
+    """One live ``FigureWidget`` that several screens take turns to draw into.
+
+    Every FigureWidget ships the whole plotly.js bundle to the page (~5 MB,
+    DESIGN.md); the time and frequency screens are never visible together,
+    so they share one. It is displayed once, under the tabs, and shown only
+    while one of its screens is selected: moving a FigureWidget view between
+    containers broke its rendering ("Error setting state: gd.data must be an
+    array" in the browser), so it never moves.
+    """
+
+    def __init__(self):
+        self._widget: go.FigureWidget | None = None
+        self.box = w.Box([], layout=w.Layout(display="none"))
+        self.owner = None
+        self.key = None
+        self._layout: dict | None = None
+        self._styles: list[dict] = []
+
+    @property
+    def widget(self) -> go.FigureWidget:
+        """The FigureWidget, created on first use (its bundle is sent to the page then)."""
+        if self._widget is None:
+            self._widget = go.FigureWidget()
+            self.box.children = (self._widget,)
+        return self._widget
+
+    def set_visible(self, visible: bool) -> None:
+        self.box.layout.display = "" if visible else "none"
+
+    def update_data(self, owner, key, series) -> bool:
+        """Fast path: if ``owner`` drew the figure now shown with the same ``key``
+        (everything but the data), send only the new (x, y) of each trace.
+
+        Returns False (nothing sent) when a full :meth:`show` is needed.
+        """
+        if self.owner is not owner or key is None or key != self.key or len(series) != len(self.widget.data):
+            return False
+        with self.widget.batch_update():
+            for trace, (x, y) in zip(self.widget.data, series):
+                trace.x, trace.y = display_precision(x), display_precision(y)
+        return True
+
+    def show(self, owner, figure: go.Figure, key=None) -> None:
+        """Make the widget show ``figure`` for ``owner``, sending as little as possible.
+
+        Traces whose style is unchanged get only their new ``x``/``y`` (a
+        restyle, as the control page's slider does); the layout is sent only
+        when it differs from the one shown.
+        """
+        widget = self.widget
+        figure.layout.width = FIGURE_WIDGET_WIDTH  # an anywidget FigureWidget does not follow its container (plotly.py #5208)
+        layout = figure.layout.to_plotly_json()
+        same_types = len(widget.data) == len(figure.data) and all(a.type == b.type for a, b in zip(widget.data, figure.data))
+        specs = [trace.to_plotly_json() for trace in figure.data]
+        data = [{key: spec.pop(key) for key in ("x", "y") if key in spec} for spec in specs]
+        with widget.batch_update():
+            if same_types and self.owner is owner:
+                for old, style, previous, values in zip(widget.data, specs, self._styles, data):
+                    if style != previous:
+                        old.update({k: v for k, v in style.items() if k != "type"}, overwrite=True)
+                    for key, value in values.items():
+                        setattr(old, key, value)
+            else:
+                widget.data = []
+                for trace in figure.data:
+                    trace.x, trace.y = display_precision(trace.x), display_precision(trace.y)
+                widget.add_traces(list(figure.data))
+            if layout != self._layout or self.owner is not owner:
+                widget.layout = figure.layout
+                self._layout = layout
+        self._styles = specs
+        self.owner, self.key = owner, key

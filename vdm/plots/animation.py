@@ -32,8 +32,13 @@ def _round(values) -> list:
 
 
 def _frame_data(xy_pairs) -> list[dict]:
-    """Frame traces carrying only x and y: plotly keeps each trace's style from the figure."""
-    return [dict(type="scatter", x=_round(x), y=_round(z)) for x, z in xy_pairs]
+    """Frame traces carrying only ``y``: plotly keeps each trace's style and ``x`` from the figure.
+
+    Every point of the drawing moves only vertically (small angles, eq. 1-2;
+    the camera follows the car), so ``x`` is the same in every frame and is
+    sent once, with the figure's own traces.
+    """
+    return [dict(type="scatter", y=_round(z)) for _, z in xy_pairs]
 
 
 def _controls(frame_names: list[str], frame_ms: float, labels: list[str], prefix: str) -> dict:

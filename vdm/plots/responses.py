@@ -21,6 +21,30 @@ def _gain_unit(name: str, quantity: str) -> str:
     return f"{unit(name, quantity)}/m"
 
 
+def frequency_series(frf: FrequencyResponse, outputs: Sequence[str], *, quantity: str = "displacement", db: bool = False, baseline: FrequencyResponse | None = None) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The (x, y) data of :func:`frequency_response`'s traces, in trace order.
+
+    For each response (baseline first, if any) and each output: amplitude
+    (linear, or ``20 log10`` [dB]) then unwrapped phase [deg], against frequency [Hz].
+    Lets a live figure update only its data when nothing else changed.
+    """
+    series = []
+    for response in (baseline, frf):
+        if response is None:
+            continue
+        for name in outputs:
+            value = response.get(name, quantity)
+            magnitude = np.abs(value)
+            if db:  # an exact zero (pitch at 0 Hz in phase) has no dB value: a gap, not -6000 dB
+                with np.errstate(divide="ignore"):
+                    amplitude = np.where(magnitude > 0, 20 * np.log10(magnitude), np.nan)
+            else:
+                amplitude = magnitude
+            series.append((response.frequency_hz, amplitude))
+            series.append((response.frequency_hz, np.degrees(np.unwrap(np.angle(value)))))
+    return series
+
+
 def frequency_response(
     frf: FrequencyResponse,
     outputs: Sequence[str] = ("body", "pitch", "front_wheel", "rear_wheel"),
@@ -42,7 +66,8 @@ def frequency_response(
         Output names (see :data:`vdm.OUTPUT_NAMES`).
     quantity : {"displacement", "velocity", "acceleration"}
     db : bool
-        Amplitude in dB (``20 log10``, 0 dB = 1 output unit per m of road) instead of linear.
+        Amplitude in dB (``20 log10``, 0 dB = 1 output unit per m of road) instead of linear;
+        an exactly zero amplitude is left as a gap.
     log_frequency : bool
         Logarithmic frequency axis.
     natural_frequencies_hz : sequence of float, optional
@@ -52,23 +77,25 @@ def frequency_response(
     """
     figure = make_subplots(rows=2, cols=1, shared_xaxes=True, vertical_spacing=0.06, row_heights=[0.62, 0.38])
     f = frf.frequency_hz
+    series = iter(frequency_series(frf, outputs, quantity=quantity, db=db, baseline=baseline))
     for response, faint in ((baseline, True), (frf, False)):
         if response is None:
             continue
         for name in outputs:
-            value = response.get(name, quantity)
-            amplitude = 20 * np.log10(np.maximum(np.abs(value), 1e-300)) if db else np.abs(value)
             gain_unit = "dB" if db else _gain_unit(name, quantity)
             style = dict(color=OUTPUT_COLOURS[name], width=1.5 if faint else 2, dash="dot" if faint else "solid")
             label = OUTPUT_LABELS[name] + _QUANTITY_WORD[quantity] + (" (baseline)" if faint else "")
             common = dict(legendgroup=name + str(faint), opacity=BASELINE_OPACITY if faint else 1.0, line=style)
-            figure.add_trace(go.Scatter(x=f, y=amplitude, name=label, hovertemplate=f"%{{x:.3f}} Hz<br>%{{y:.4g}} {gain_unit}<extra>{label}</extra>", **common), row=1, col=1)
-            figure.add_trace(go.Scatter(x=f, y=np.degrees(np.unwrap(np.angle(value))), name=label, showlegend=False, hovertemplate=f"%{{x:.3f}} Hz<br>%{{y:.1f}}°<extra>{label}</extra>", **common), row=2, col=1)
+            (x, amplitude), (_, phase) = next(series), next(series)
+            figure.add_trace(go.Scatter(x=x, y=amplitude, name=label, hovertemplate=f"%{{x:.3f}} Hz<br>%{{y:.4g}} {gain_unit}<extra>{label}</extra>", **common), row=1, col=1)
+            figure.add_trace(go.Scatter(x=x, y=phase, name=label, showlegend=False, hovertemplate=f"%{{x:.3f}} Hz<br>%{{y:.1f}}°<extra>{label}</extra>", **common), row=2, col=1)
     shown = [(k, fn) for k, fn in enumerate(() if natural_frequencies_hz is None else natural_frequencies_hz, start=1) if f.size and f.min() <= fn <= f.max()]
-    for k, fn in shown:
-        for row in (1, 2):
-            figure.add_vline(x=fn, line=dict(color="#888", width=1, dash="dash"), row=row, col=1)
-        figure.add_annotation(x=np.log10(fn) if log_frequency else fn, y=1.0, yref="y domain", yshift=-12 * (k % 2), text=f"f{k}", showarrow=False, yanchor="top", xshift=8, font=dict(size=11, color="#555"), row=1, col=1)
+    # shapes and annotations in one call each: add_vline per line costs ~5 ms apiece
+    lines = [dict(type="line", xref=x_axis, yref=y_axis, x0=fn, x1=fn, y0=0, y1=1, line=dict(color="#888", width=1, dash="dash"))
+             for _, fn in shown for x_axis, y_axis in (("x", "y domain"), ("x2", "y2 domain"))]
+    marks = [dict(x=np.log10(fn) if log_frequency else fn, y=1.0, xref="x", yref="y domain", yshift=-12 * (k % 2), xshift=8, text=f"f{k}", showarrow=False, yanchor="top", font=dict(size=11, color="#555"))
+             for k, fn in shown]
+    figure.update_layout(shapes=lines, annotations=list(figure.layout.annotations) + marks)
     if shown:
         listing = ", ".join(f"f{k} {fn:.2f}" for k, fn in shown)
         figure.add_annotation(x=1.0, y=0.98, xref="x domain", yref="y domain", xanchor="right", yanchor="top", text=f"natural frequencies [Hz]: {listing}", showarrow=False, font=dict(size=11, color="#555"), bgcolor="rgba(255,255,255,0.8)", row=1, col=1)
@@ -84,6 +111,24 @@ def _row_of(name: str) -> str:
     if name.endswith("_force"):
         return "force"
     return "angle" if name == "pitch" else "linear"
+
+
+def time_series(response: TimeResponse, outputs: Sequence[str], *, quantity: str = "displacement", against: str = "time", baseline: TimeResponse | None = None) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The (x, y) data of :func:`time_response`'s traces, in trace order.
+
+    x: time [s] or front-axle distance [m]; y: the output, displacements in
+    mm or mrad, rates in SI, forces in N.
+    """
+    series = []
+    for result in (baseline, response):
+        if result is None:
+            continue
+        x = result.time if against == "time" else result.distance
+        for name in outputs:
+            q = "displacement" if name.endswith("_force") else quantity
+            factor = 1000.0 if unit(name, q) in ("m", "rad") else 1.0
+            series.append((x, factor * result.get(name, q)))
+    return series
 
 
 def time_response(
@@ -117,19 +162,19 @@ def time_response(
         raise ValueError(f"against must be 'time' or 'distance', got {against!r}")
     kinds = [kind for kind in ("linear", "angle", "force") if any(_row_of(n) == kind for n in outputs)] or ["linear"]
     figure = make_subplots(rows=len(kinds), cols=1, shared_xaxes=True, vertical_spacing=0.05)
+    series = iter(time_series(response, outputs, quantity=quantity, against=against, baseline=baseline))
     for result, faint in ((baseline, True), (response, False)):
         if result is None:
             continue
-        x = result.time if against == "time" else result.distance
         for name in outputs:
             q = "displacement" if name.endswith("_force") else quantity
-            values = result.get(name, q)
             base_unit = unit(name, q)
-            factor, shown_unit = (1000.0, {"m": "mm", "rad": "mrad"}[base_unit]) if base_unit in ("m", "rad") else (1.0, base_unit)
+            shown_unit = {"m": "mm", "rad": "mrad"}.get(base_unit, base_unit)
             label = OUTPUT_LABELS[name] + ("" if name.endswith("_force") else _QUANTITY_WORD[q]) + (" (baseline)" if faint else "")
+            x, y = next(series)
             figure.add_trace(
                 go.Scatter(
-                    x=x, y=factor * values, name=label, legendgroup=name + str(faint),
+                    x=x, y=y, name=label, legendgroup=name + str(faint),
                     line=dict(color=OUTPUT_COLOURS[name], width=1.2 if faint else 1.6, dash="dot" if faint else "solid"),
                     opacity=BASELINE_OPACITY if faint else 1.0,
                     hovertemplate=f"%{{x:.3f}}<br>%{{y:.4g}} {shown_unit}<extra>{label}</extra>",

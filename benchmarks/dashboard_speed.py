@@ -1,0 +1,173 @@
+"""Speed of the dashboard in headless Chromium against a running Voila server.
+
+Serves the dashboard and a control page (benchmarks/control.ipynb: one plain
+plotly figure and one slider updating a one-trace FigureWidget) from ONE Voila
+server with the project's configuration, in the same run, and prints:
+
+1. time from opening the URL to the first screen's figures drawn and controls live;
+2. time from a value change (typed, Enter) to its figure redrawn (plotly_afterplot),
+   on the Time response and Frequency response screens, median and 95th percentile;
+3. bytes transferred to open the page and visit all six screens (HTTP bodies as
+   encoded on the wire plus websocket frames received).
+
+Each as a number and a ratio to the control. Targets (issue "The dashboard"):
+load <= 1.5x control, redraw median <= 2x control and p95 < 300 ms, bytes < 20 MB.
+
+Run: ``.venv/bin/python benchmarks/dashboard_speed.py [--repeats 3 --changes 15]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from playwright.sync_api import sync_playwright
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests"))
+from servers import launch_chromium, voila  # noqa: E402
+
+DASHBOARD_TABS = ["Vehicle", "Track", "Time response", "Frequency response", "Animation", "Modes"]
+
+WATCH_REDRAWS = """() => {
+  window.__afterplot = 0;
+  for (const gd of document.querySelectorAll('.js-plotly-plot')) {
+    if (!gd.__vdm_watched && gd.on) { gd.on('plotly_afterplot', () => { window.__afterplot = performance.now(); }); gd.__vdm_watched = true; }
+  }
+}"""
+
+
+def percentile(values, fraction):
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(round(fraction * (len(ordered) - 1))))]
+
+
+def open_and_time(browser, url, ready_js, timeout=180_000):
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    start = time.perf_counter()
+    page.goto(url, wait_until="commit", timeout=timeout)
+    page.wait_for_function(ready_js, timeout=timeout, polling=50)
+    return page, time.perf_counter() - start
+
+
+CONTROL_READY = "() => document.querySelectorAll('.js-plotly-plot .main-svg').length >= 2 && document.querySelector('.widget-readout') !== null"
+DASHBOARD_READY = "() => document.querySelector('.js-plotly-plot .main-svg') !== null && document.querySelector('.widget-text input') !== null"
+
+
+def redraw_times(page, input_locator, values):
+    """Seconds from typing a value (and Enter) to the next plotly_afterplot."""
+    times = []
+    for value in values:
+        page.evaluate(WATCH_REDRAWS)  # again each time: a figure drawn since has no listener yet
+        start = page.evaluate("performance.now()")
+        input_locator.fill(str(value))
+        input_locator.press("Enter")
+        page.wait_for_function("(start) => window.__afterplot > start", arg=start, timeout=30_000, polling="raf")
+        times.append((page.evaluate("window.__afterplot") - start) / 1000)
+        page.wait_for_timeout(150)
+    return times
+
+
+def open_tab(page, title):
+    page.locator(".lm-TabBar-tab", has_text=title).first.click()
+    page.wait_for_selector(".js-plotly-plot:visible .main-svg", timeout=120_000)
+    page.wait_for_timeout(500)
+
+
+def transferred_bytes(browser, url, visit):
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    cdp = page.context.new_cdp_session(page)
+    cdp.send("Network.enable")
+    totals = {"http": 0, "websocket": 0, "largest frames": []}
+
+    def frame(event):
+        size = len(event["response"]["payloadData"])
+        totals["websocket"] += size
+        totals["largest frames"] = sorted(totals["largest frames"] + [size], reverse=True)[:5]
+
+    cdp.on("Network.loadingFinished", lambda event: totals.__setitem__("http", totals["http"] + event["encodedDataLength"]))
+    cdp.on("Network.webSocketFrameReceived", frame)
+    page.goto(url, wait_until="commit", timeout=180_000)
+    visit(page)
+    page.wait_for_timeout(1000)
+    page.close()
+    return totals
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--repeats", type=int, default=3, help="page loads of each page (each starts a kernel)")
+    parser.add_argument("--changes", type=int, default=15, help="value changes per screen")
+    args = parser.parse_args(argv)
+
+    folder = Path(tempfile.mkdtemp(prefix="vdm-bench-"))
+    shutil.copy(ROOT / "notebooks" / "dashboard.ipynb", folder / "dashboard.ipynb")
+    shutil.copy(ROOT / "benchmarks" / "control.ipynb", folder / "control.ipynb")
+    results = {}
+    with voila(folder, log=folder / "voila.log") as base, sync_playwright() as p:
+        browser = launch_chromium(p)
+        control_url, dashboard_url = base + "voila/render/control.ipynb", base + "voila/render/dashboard.ipynb"
+        # warm-up visit of each page (imports cached on disk, as for any user after the first)
+        for url, ready in ((control_url, CONTROL_READY), (dashboard_url, DASHBOARD_READY)):
+            page, _ = open_and_time(browser, url, ready)
+            page.close()
+        load = {"control": [], "dashboard": []}
+        for _ in range(args.repeats):
+            for name, url, ready in (("control", control_url, CONTROL_READY), ("dashboard", dashboard_url, DASHBOARD_READY)):
+                page, seconds = open_and_time(browser, url, ready)
+                load[name].append(seconds)
+                page.close()
+        results["load"] = {k: statistics.median(v) for k, v in load.items()}
+
+        values = [round(2.0 + 0.1 * (k % 2) + 0.2 * k, 2) for k in range(args.changes)]  # never the start value 1.0
+        page, _ = open_and_time(browser, control_url, CONTROL_READY)
+        control_redraw = redraw_times(page, page.locator(".widget-readout").first, values)
+        page.close()
+
+        page, _ = open_and_time(browser, dashboard_url, DASHBOARD_READY)
+        open_tab(page, "Time response")
+        time_redraw = redraw_times(page, page.locator(".widget-text:visible input").first, [40 + 3 * k for k in range(args.changes)])
+        open_tab(page, "Frequency response")
+        page.locator("select:visible").first.select_option(label="road at the vehicle speed (rear delayed L/V)")
+        page.wait_for_timeout(1500)
+        frequency_redraw = redraw_times(page, page.locator(".widget-text:visible input").first, [41 + 3 * k for k in range(args.changes)])
+        page.close()
+        results["redraw"] = {"control": control_redraw, "time response": time_redraw, "frequency response": frequency_redraw}
+
+        def visit_dashboard(page):
+            page.wait_for_function(DASHBOARD_READY, timeout=180_000)
+            for title in DASHBOARD_TABS:
+                open_tab(page, title)
+
+        def visit_control(page):
+            page.wait_for_function(CONTROL_READY, timeout=180_000)
+
+        results["bytes"] = {"control": transferred_bytes(browser, control_url, visit_control), "dashboard": transferred_bytes(browser, dashboard_url, visit_dashboard)}
+        browser.close()
+
+    load = results["load"]
+    print("vdm dashboard speed (headless Chromium, one Voila server, same run)\n")
+    print(f"1. open URL -> first screen drawn, controls live: control {load['control']:.2f} s, dashboard {load['dashboard']:.2f} s, "
+          f"ratio {load['dashboard'] / load['control']:.2f} (target <= 1.5)  [median of {args.repeats}]")
+    control = results["redraw"]["control"]
+    print(f"2. value change -> figure redrawn ({args.changes} changes each):")
+    print(f"   control            median {1000 * statistics.median(control):6.0f} ms, p95 {1000 * percentile(control, 0.95):6.0f} ms")
+    for name in ("time response", "frequency response"):
+        times = results["redraw"][name]
+        print(f"   {name:<18} median {1000 * statistics.median(times):6.0f} ms, p95 {1000 * percentile(times, 0.95):6.0f} ms, "
+              f"median ratio {statistics.median(times) / statistics.median(control):.2f} (target <= 2, p95 < 300 ms)")
+    for name, totals in results["bytes"].items():
+        total = totals["http"] + totals["websocket"]
+        print(f"3. bytes, {name:<9}: {total / 1e6:6.2f} MB (HTTP {totals['http'] / 1e6:.2f} MB + websocket {totals['websocket'] / 1e6:.2f} MB; largest frames "
+              + ", ".join(f"{size / 1e6:.2f}" for size in totals["largest frames"]) + " MB)"
+              + ("  (target < 20 MB, opening the page and visiting all six screens)" if name == "dashboard" else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
