@@ -22,7 +22,7 @@ def dashboard():
 
 
 def assert_shown(shown, expected):
-    """Live-figure data are rounded to 7 significant digits of the trace's peak (display_precision)."""
+    """Live-figure data are sent as float32 (display_precision): 7 significant digits."""
     expected = np.asarray(expected, dtype=float)
     np.testing.assert_allclose(np.asarray(shown, dtype=float), expected, rtol=0, atol=5e-7 * np.max(np.abs(expected)))
 

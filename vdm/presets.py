@@ -12,7 +12,7 @@ modes of 0.64 / 0.81 Hz and wheel hop near 10.2 Hz, not Table II's 0.91 / 1.14
 - the unsprung mass is **50 kg per wheel** (Table I prints 40 kg);
 - the damper is **500 N s/m per axle**, i.e. 250 N s/m per wheel.
 
-With those, :func:`vdm.modal_analysis` gives 0.910 / 1.138 / 9.147 / 9.150 Hz
+With those, :func:`vdm.modal_analysis` gives 0.911 / 1.139 / 9.144 / 9.144 Hz
 and 4.33 / 5.40 / 4.44 / 4.50 % damping (Table II: 4.45 +/- 0.01 for the third), and :func:`vdm.static_deflection`
 gives 289 / 201 / 32 / 23 mm (front spring, rear spring, front tyre, rear tyre):
 Table II within its stated tolerances. The static deflections confirm the

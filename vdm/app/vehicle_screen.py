@@ -128,7 +128,7 @@ class VehicleScreen(Screen):
     # ------------------------------------------------------------ output
     def render(self) -> None:
         vehicle = self.session.vehicle
-        show_figure(self.figure, schematic(vehicle, height=400))
+        show_figure(self.figure, schematic(vehicle, height=380))
         statics = self.session.statics()
         self.table.value = table_html(table_ii(vehicle, self.session.modes(), statics), statics)
         payload = base64.b64encode(vehicle.to_json().encode()).decode()

@@ -169,23 +169,14 @@ def show_figure(output: w.Output, figure: go.Figure) -> None:
     output.outputs = (figure_bundle(figure),)
 
 
-#: Significant digits kept in live-figure data, relative to each array's largest value.
-DISPLAY_DIGITS = 7
+def display_precision(values) -> np.ndarray:
+    """``values`` as float32, the precision the live figure is sent with.
 
-
-def display_precision(values):
-    """``values`` rounded to :data:`DISPLAY_DIGITS` significant digits of their largest magnitude.
-
-    The live figure's data travels as JSON text: rounding what no screen can
-    show roughly halves each update. Relative error at most 5e-7 of the peak.
+    plotly sends numpy arrays to the browser as binary typed arrays, so
+    float32 halves every update; its 7 significant digits are more than any
+    screen shows (relative error below 6e-8).
     """
-    values = np.asarray(values, dtype=float)
-    finite = np.abs(values[np.isfinite(values)])
-    peak = float(finite.max()) if finite.size else 0.0
-    if peak == 0.0 or not np.isfinite(peak):
-        return values
-    decimals = DISPLAY_DIGITS - 1 - int(np.floor(np.log10(peak)))
-    return np.round(values, decimals)
+    return np.asarray(values, dtype=np.float32)
 
 
 class SharedFigure:

@@ -127,7 +127,7 @@ def pose_traces(p: Pose, *, opacity: float = 1.0, name_prefix: str = "") -> list
 
 
 def _equal_axes(figure: go.Figure, x_range, z_range) -> None:
-    figure.update_xaxes(range=list(x_range), title_text="x [m] (forward →)", zeroline=False)
+    figure.update_xaxes(range=list(x_range), title_text="x [m] (forward →)", zeroline=False, constrain="domain")
     figure.update_yaxes(range=list(z_range), title_text="z [m]", scaleanchor="x", scaleratio=1, zeroline=False)
 
 
