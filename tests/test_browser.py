@@ -52,13 +52,19 @@ def visible_plots(page):
     return page.locator(".js-plotly-plot:visible")
 
 
-def trace_y(page, index=0):
-    """First numbers of trace 0 of the visible plot ``index``, read from plotly's own data."""
-    return page.evaluate(
-        """(index) => { const gd = [...document.querySelectorAll('.js-plotly-plot')].filter(e => e.offsetParent !== null)[index];
-                       const y = gd.data[0].y; return Array.from(y).slice(0, 50); }""",
-        index,
-    )
+FIRST_Y = """(name) => {
+    const gd = [...document.querySelectorAll('.js-plotly-plot')].filter(e => e.offsetParent !== null)[0];
+    if (!gd || !gd.data || !gd.data.length || !gd.data[0].y) return null;
+    if (name && !(gd.data[0].name || '').startsWith(name)) return null;
+    return Array.from(gd.data[0].y).slice(0, 50);
+}"""
+
+
+def trace_y(page, name=""):
+    """First numbers of trace 0 of the first visible plot, from plotly's own data,
+    once that plot exists and (if ``name`` is given) its first trace has that name."""
+    page.wait_for_function(f"() => ({FIRST_Y})({name!r}) !== null", timeout=60_000)
+    return page.evaluate(FIRST_Y, name)
 
 
 def test_every_tab_shows_its_figures_and_screenshots(page):
@@ -77,16 +83,15 @@ def test_every_tab_shows_its_figures_and_screenshots(page):
 def test_changing_speed_changes_the_plotted_data(page):
     open_tab(page, "Time response")
     visible_plots(page).first.wait_for(timeout=60_000)
-    before = trace_y(page)
+    before = trace_y(page, "y_v body")  # the shared live figure now shows the time response
     speed = page.locator(".widget-text:visible input").first
     speed.fill("50")
     speed.press("Enter")
     page.wait_for_function(
-        """(before) => { const gd = [...document.querySelectorAll('.js-plotly-plot')].filter(e => e.offsetParent !== null)[0];
-                        const y = Array.from(gd.data[0].y).slice(0, 50); return JSON.stringify(y) !== JSON.stringify(before); }""",
+        f"(before) => {{ const y = ({FIRST_Y})('y_v body'); return y !== null && JSON.stringify(y) !== JSON.stringify(before); }}",
         arg=before, timeout=30_000,
     )
-    assert trace_y(page) != before
+    assert trace_y(page, "y_v body") != before
 
 
 def test_animation_play_changes_frames(page):
