@@ -6,7 +6,7 @@ behavior on the road". Imports numpy and scipy only; plotting lives in
 ``vdm.plots`` and the app in ``vdm.app`` (extras).
 """
 
-from . import presets, roads
+from . import presets, ride, roads
 from .frequency import EXCITATIONS, FrequencyResponse, amplitude, frequency_response, phase_deg
 from .model import Matrices, matrices
 from .modes import ModalAnalysis, modal_analysis
@@ -22,6 +22,7 @@ __all__ = [
     "Vehicle",
     "presets",
     "roads",
+    "ride",
     "TimeResponse",
     "steady_state_response",
     "simulate",

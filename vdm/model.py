@@ -81,18 +81,21 @@ class Matrices:
     input: np.ndarray
 
 
-def _suspension_matrix(front: float, rear: float, l_d: float, l_t: float) -> np.ndarray:
+def _suspension_matrix(front, rear, l_d: float, l_t: float) -> np.ndarray:
     """Body-wheel coupling of two suspension elements (springs or dampers).
 
     ``front`` and ``rear`` are per-axle rates (N/m or N s/m). Rows are the
     eq. (5)-(8) balances, columns the coordinates ``[y_v, theta, y_rd, y_rt]``.
+    Arrays of rates broadcast: the result then has shape (4, 4, *rates.shape).
     """
+    front, rear = np.broadcast_arrays(np.asarray(front, dtype=float), np.asarray(rear, dtype=float))
+    zero = np.zeros_like(front)
     return np.array(
         [
             [front + rear, front * l_d - rear * l_t, -front, -rear],
             [front * l_d - rear * l_t, front * l_d**2 + rear * l_t**2, -front * l_d, rear * l_t],
-            [-front, -front * l_d, front, 0.0],
-            [-rear, rear * l_t, 0.0, rear],
+            [-front, -front * l_d, front, zero],
+            [-rear, rear * l_t, zero, rear],
         ]
     )
 

@@ -227,7 +227,7 @@ def discretise_foh(state: np.ndarray, state_input: np.ndarray, step: float):
     return exponential[:n, :n], exponential[:n, n:n + m], exponential[:n, n + m:]
 
 
-def _propagate(transition: np.ndarray, forcing: np.ndarray, initial: np.ndarray) -> np.ndarray:
+def propagate(transition: np.ndarray, forcing: np.ndarray, initial: np.ndarray) -> np.ndarray:
     """States of ``x_{k+1} = Phi x_k + w_k`` from ``x_0``, vectorised over time.
 
     Diagonalises ``Phi = V diag(mu) V^-1`` and runs each modal recursion
@@ -273,7 +273,7 @@ def simulate(vehicle: Vehicle, road: Road, speed: float, duration: float, dt: fl
     level at ``road(0)``, and the vehicle at rest in static equilibrium there
     (every displacement equal to ``road(0)``, pitch 0). The state-space model
     is discretised exactly for an input linear between samples
-    (:func:`discretise_foh`) and propagated (:func:`_propagate`). Road
+    (:func:`discretise_foh`) and propagated (:func:`propagate`). Road
     velocity and acceleration are finite differences of the sampled input.
 
     Parameters
@@ -305,7 +305,7 @@ def simulate(vehicle: Vehicle, road: Road, speed: float, duration: float, dt: fl
     initial = np.concatenate([initial_coordinates, np.zeros(4)])
     transition, g1, g2 = discretise_foh(mats.state, mats.input, dt)
     forcing = u[:-1] @ (g1 - g2).T + u[1:] @ g2.T
-    states = _propagate(transition, forcing, initial)
+    states = propagate(transition, forcing, initial)
 
     # static equilibrium on a level road at 0 is the origin: q itself is the displacement
     accelerations = (states @ mats.state.T + u @ mats.input.T)[:, 4:]
