@@ -208,3 +208,56 @@ def test_a_hidden_screen_waits_until_shown(dashboard):
     assert modes_screen.renders == renders and modes_screen.stale
     screen(dashboard, "Modes")
     assert modes_screen.renders == renders + 1
+
+
+def test_ride_quality_screen_numbers_and_map_click(dashboard):
+    from vdm import ride
+
+    ride_screen = screen(dashboard, "Ride quality")
+    vehicle = dashboard.session.vehicle
+    analysis = ride.random_response(vehicle, roads.iso8608("C"), dashboard.session.speed)
+    assert f"{ride.weighted_rms(analysis, vehicle):.3f} m/s²" in ride_screen.numbers.value
+    assert f"{ride.road_holding(analysis, vehicle)['front']['ratio']:.3f}" in ride_screen.numbers.value
+    from vdm.app.session import SWEEP_DAMPERS, SWEEP_SPRINGS
+
+    grid = ride.sweep(vehicle, roads.iso8608("C"), dashboard.session.speed, SWEEP_SPRINGS, SWEEP_DAMPERS)
+    assert_shown(ride_screen.figure.data[0].x, grid.comfort.ravel())
+
+    class Points:
+        point_inds = [2 * 25 + 7]
+
+    ride_screen._clicked(None, Points(), None)
+    loaded = dashboard.session.vehicle
+    assert loaded == grid.design(vehicle, 2, 7)
+    vehicle_screen = screen(dashboard, "Vehicle")
+    assert vehicle_screen.controls[("front", "spring_stiffness")].value == pytest.approx(loaded.front.spring_stiffness / 1000, rel=1e-6)
+    screen(dashboard, "Ride quality")
+    assert_shown(ride_screen.figure.data[0].x, grid.comfort.ravel())  # the map stays around the design it was made for
+
+
+def test_pinned_baseline_is_drawn_on_the_screens(dashboard):
+    baseline = dashboard.session.vehicle
+    dashboard.pin.click()
+    screen(dashboard, "Vehicle").controls[("body", "mass")].text.value = 1900.0
+    time_screen = screen(dashboard, "Time response")
+    names = [trace.name for trace in time_screen.figure.data]
+    assert sum("(baseline)" in n for n in names) == 4
+    expected = vdm.steady_state_response(baseline, dashboard.session.road, dashboard.session.speed)
+    assert_shown(time_screen.figure.data[0].y, 1000 * expected.get("body"))
+    assert "baseline RMS" in time_screen.stats.value
+    frequency_screen = screen(dashboard, "Frequency response")
+    assert any("(baseline)" in trace.name for trace in frequency_screen.figure.data)
+    schematic = plotted(screen(dashboard, "Vehicle").figure)
+    assert any(trace.get("name", "").startswith("baseline") for trace in schematic["data"])
+    assert any(trace.get("name", "").startswith("baseline") for trace in plotted(screen(dashboard, "Modes").figure)["data"])
+    dashboard.unpin.click()
+    assert not any("(baseline)" in trace.name for trace in screen(dashboard, "Time response").figure.data)
+
+
+def test_track_screen_shows_the_iri(dashboard):
+    from vdm import ride
+
+    track = screen(dashboard, "Track")
+    road = dashboard.session.road
+    x = np.arange(0.0, road.length, 0.05)
+    assert f"IRI {ride.iri(x, road(x)):.2f} m/km" in track.summary.value

@@ -13,7 +13,7 @@ from servers import LOCAL_PREFIXES, launch_chromium, voila
 import playwright.sync_api as playwright_api  # noqa: E402 - a missing test extra must fail, not skip
 
 SCREENSHOTS = Path(__file__).resolve().parent.parent / "docs" / "screenshots"
-TABS = ["Vehicle", "Track", "Time response", "Frequency response", "Animation", "Modes"]
+TABS = ["Vehicle", "Track", "Time response", "Frequency response", "Animation", "Modes", "Ride quality"]
 
 
 @pytest.fixture(scope="module")

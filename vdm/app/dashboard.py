@@ -5,6 +5,7 @@ from __future__ import annotations
 import ipywidgets as w
 
 from .motion_screens import AnimationScreen, ModesScreen
+from .ride_screen import RideScreen
 from .response_screens import FrequencyScreen, ResponseScreen, TimeScreen, speed_control
 from .session import Session
 from .track_screen import TrackScreen
@@ -37,15 +38,22 @@ class Dashboard:
             FrequencyScreen(self.session, speed, live_figure),
             AnimationScreen(self.session),
             ModesScreen(self.session),
+            RideScreen(self.session, speed, live_figure),
         ]
         self.tabs = w.Tab(children=[screen.widget for screen in self.screens])
         for index, screen in enumerate(self.screens):
             self.tabs.set_title(index, screen.title)
         self.tabs.observe(self._selected, names="selected_index")
         self.message = w.HTML()
+        self.pin = w.Button(description="Pin as baseline", tooltip="draw the current design faintly on every screen, to compare changes with it")
+        self.unpin = w.Button(description="Clear baseline", disabled=True)
+        self.pin.on_click(lambda _: self._pin(self.session.vehicle))
+        self.unpin.on_click(lambda _: self._pin(None))
+        self.baseline_note = w.HTML()
         header = w.HTML(STYLE + "<div class='vdm-title'>vdm — vertical dynamics of a two-axle vehicle</div>"
                         "<small>4-DOF pitch-plane model of the VDM paper: body bounce and pitch, front and rear wheel hop.</small>")
-        self.widget = w.VBox([header, self.message, self.tabs, live_figure.box])
+        toolbar = w.HBox([self.pin, self.unpin, self.baseline_note], layout=w.Layout(align_items="center"))
+        self.widget = w.VBox([header, toolbar, self.message, self.tabs, live_figure.box])
         self.tabs.selected_index = 0
         self.screens[0].show()
 
@@ -61,6 +69,11 @@ class Dashboard:
                 selected.show()
 
         switch()
+
+    def _pin(self, vehicle) -> None:
+        self.session.update(baseline=vehicle)
+        self.unpin.disabled = vehicle is None
+        self.baseline_note.value = "<small>baseline pinned: drawn faintly (dotted) on every screen</small>" if vehicle is not None else ""
 
     def select(self, title: str) -> None:
         """Show the tab called ``title``."""

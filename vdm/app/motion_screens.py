@@ -45,7 +45,7 @@ class AnimationScreen(Screen):
         response = session.time_response()
         duration = min(options["max_time"], float(response.time[-1]))
         count = frame_count(duration, options["fps"], options["playback"]) if all(v > 0 for v in options.values()) else 0
-        vehicle, road = session.vehicle, session.road
+        vehicle, road, baseline = session.vehicle, session.road, session.baseline
         self._generation += 1
         generation = self._generation
 
@@ -55,7 +55,7 @@ class AnimationScreen(Screen):
 
         def build():
             try:
-                figure = drive(vehicle, response, road, progress=progress, **options)
+                figure = drive(vehicle, response, road, progress=progress, baseline=baseline, **options)
             except (ValueError, TypeError) as error:
                 if generation == self._generation:
                     self.report(str(error))
@@ -88,7 +88,7 @@ class ModesScreen(Screen):
     """Table of the modes; the chosen mode's shape animated on the vehicle."""
 
     title = "Modes"
-    depends_on = frozenset({"vehicle"})
+    depends_on = frozenset({"vehicle", "baseline"})
 
     def build(self):
         self.table = w.HTML()
@@ -102,7 +102,7 @@ class ModesScreen(Screen):
         modes = self.session.modes()
         self.choice.options = [(f"mode {k + 1}: {label} ({f:.2f} Hz)", k) for k, (label, f) in enumerate(zip(modes.labels, modes.natural_frequency_hz))]
         self.table.value = modes_html(modes)
-        show_figure(self.figure, mode(self.session.vehicle, modes, self.choice.value, scale=self.scale.si_value()))
+        show_figure(self.figure, mode(self.session.vehicle, modes, self.choice.value, scale=self.scale.si_value(), baseline=self.session.baseline))
 
 
 def modes_html(modes) -> str:

@@ -99,23 +99,33 @@ class TimeScreen(ResponseScreen):
         else:
             self.note.value = ""
         self.current = (response, outputs, self.quantity.value)
-        options = dict(quantity=self.quantity.value, against=self.against.value)
-        key = (tuple(outputs), options["quantity"], options["against"], response.kind)
+        baseline = session.time_response(session.baseline) if session.baseline is not None else None
+        options = dict(quantity=self.quantity.value, against=self.against.value, baseline=baseline)
+        key = (tuple(outputs), options["quantity"], options["against"], response.kind, baseline is not None)
         self.draw(key, time_series(response, outputs, **options), lambda: time_response(response, outputs, **options))
-        self.stats.value = stats_html(response, outputs, self.quantity.value)
+        self.stats.value = stats_html(response, outputs, self.quantity.value, baseline)
 
 
-def stats_html(response, outputs, quantity) -> str:
-    """RMS and peak of each shown output, in SI units."""
+def stats_html(response, outputs, quantity, baseline=None) -> str:
+    """RMS and peak of each shown output, in SI units (and the baseline's, if pinned)."""
+
+    def stats(result, name, q):
+        values = result.get(name, q)
+        return float((values**2).mean() ** 0.5), float(abs(values).max())
+
     rows = []
     for name in outputs:
         q = "displacement" if name in FORCE_OUTPUTS else quantity
-        values = response.get(name, q)
-        rms, peak = float((values**2).mean() ** 0.5), float(abs(values).max())
-        rows.append(f"<tr><td>{html.escape(OUTPUT_LABELS[name])}</td><td>{rms:.4g}</td><td>{peak:.4g}</td><td>{unit(name, q)}</td></tr>")
+        rms, peak = stats(response, name, q)
+        extra = ""
+        if baseline is not None:
+            base_rms, base_peak = stats(baseline, name, q)
+            extra = f"<td>{base_rms:.4g}</td><td>{base_peak:.4g}</td>"
+        rows.append(f"<tr><td>{html.escape(OUTPUT_LABELS[name])}</td><td>{rms:.4g}</td><td>{peak:.4g}</td>{extra}<td>{unit(name, q)}</td></tr>")
     kind = "steady state" if response.kind == "steady_state" else "transient from rest"
+    head = "<th>baseline RMS</th><th>baseline peak</th>" if baseline is not None else ""
     return (
-        f"<table class='vdm-stats' style='font-size:13px'><tr><th style='text-align:left'>{kind}, {response.time[-1]:.2f} s</th><th>RMS</th><th>peak</th><th>unit</th></tr>"
+        f"<table class='vdm-stats' style='font-size:13px'><tr><th style='text-align:left'>{kind}, {response.time[-1]:.2f} s</th><th>RMS</th><th>peak</th>{head}<th>unit</th></tr>"
         + "".join(rows) + "</table>"
     )
 
@@ -159,8 +169,9 @@ class FrequencyScreen(ResponseScreen):
         outputs = [n for n in self.outputs.value if not (n in FORCE_OUTPUTS and self.quantity.value != "displacement")] or ["body"]
         frf = session.frequency_response(self.excitation.value, self.max_frequency.si_value())
         modes = session.modes()
-        options = dict(quantity=self.quantity.value, db=self.amplitude_axis.value)
-        key = (tuple(outputs), options["quantity"], options["db"], self.frequency_axis.value, tuple(modes.natural_frequency_hz), frf.frequency_hz[-1])
+        baseline = session.frequency_response(self.excitation.value, self.max_frequency.si_value(), session.baseline) if session.baseline is not None else None
+        options = dict(quantity=self.quantity.value, db=self.amplitude_axis.value, baseline=baseline)
+        key = (tuple(outputs), options["quantity"], options["db"], self.frequency_axis.value, tuple(modes.natural_frequency_hz), frf.frequency_hz[-1], baseline is not None)
         self.draw(key, frequency_series(frf, outputs, **options), lambda: frequency_response(
             frf, outputs, log_frequency=self.frequency_axis.value, natural_frequencies_hz=modes.natural_frequency_hz, **options))
         self.current = (frf, outputs, self.quantity.value)

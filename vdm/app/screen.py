@@ -17,7 +17,7 @@ class Screen:
     """
 
     title = ""
-    depends_on: frozenset[str] = frozenset({"vehicle", "road", "speed", "time_mode", "transient_duration"})
+    depends_on: frozenset[str] = frozenset({"vehicle", "road", "speed", "time_mode", "transient_duration", "baseline"})
 
     def __init__(self, session: Session):
         self.session = session

@@ -17,11 +17,16 @@ from ..frequency import FrequencyResponse, frequency_response
 from ..modes import ModalAnalysis, modal_analysis
 from ..parameters import Vehicle
 from ..roads import HarmonicRoad, Road
+from ..ride import RandomResponse, Sweep, random_response, sweep
 from ..statics import StaticDeflection, static_deflection
 from ..time_response import TimeResponse, simulate, steady_state_response
 
 #: Frequency grid of the frequency-response screen: points per curve.
 FREQUENCY_POINTS = 1200
+
+#: Spring and damper scales of the Ride quality screen's trade-off map (25 x 25 designs).
+SWEEP_SPRINGS = np.geomspace(0.5, 2.0, 25)
+SWEEP_DAMPERS = np.geomspace(0.5, 4.0, 25)
 
 #: Default speed: 72 km/h [m/s].
 DEFAULT_SPEED = 20.0
@@ -47,6 +52,7 @@ class Session:
         self.speed = speed
         self.time_mode = "steady_state"
         self.transient_duration: float | None = None
+        self.baseline: Vehicle | None = None  # a pinned design, drawn faintly on every screen
         self._listeners: list[Callable[[set[str]], None]] = []
         self._cache: dict = {}
         self.computations = 0  # how many results were computed (tests check "once per change")
@@ -57,10 +63,10 @@ class Session:
         self._listeners.append(listener)
 
     def update(self, **changes) -> None:
-        """Set any of ``vehicle``, ``road``, ``speed``, ``time_mode``, ``transient_duration`` and notify."""
+        """Set any of ``vehicle``, ``road``, ``speed``, ``time_mode``, ``transient_duration``, ``baseline`` and notify."""
         changed = set()
         for name, value in changes.items():
-            if name not in ("vehicle", "road", "speed", "time_mode", "transient_duration"):
+            if name not in ("vehicle", "road", "speed", "time_mode", "transient_duration", "baseline"):
                 raise AttributeError(name)
             if getattr(self, name) is not value and getattr(self, name) != value:
                 setattr(self, name, value)
@@ -78,17 +84,29 @@ class Session:
             self.computations += 1
         return self._cache[key]
 
-    def modes(self) -> ModalAnalysis:
-        return self._cached(("modes", self.vehicle), lambda: modal_analysis(self.vehicle))
+    def modes(self, vehicle: Vehicle | None = None) -> ModalAnalysis:
+        vehicle = vehicle or self.vehicle
+        return self._cached(("modes", vehicle), lambda: modal_analysis(vehicle))
 
     def statics(self) -> StaticDeflection:
         return self._cached(("statics", self.vehicle), lambda: static_deflection(self.vehicle))
 
-    def frequency_response(self, excitation: str, max_frequency: float) -> FrequencyResponse:
+    def frequency_response(self, excitation: str, max_frequency: float, vehicle: Vehicle | None = None) -> FrequencyResponse:
+        vehicle = vehicle or self.vehicle
         speed = self.speed if excitation == "road" else None
-        key = ("frf", self.vehicle, excitation, speed, max_frequency)
+        key = ("frf", vehicle, excitation, speed, max_frequency)
         grid = np.linspace(0.0, max_frequency, FREQUENCY_POINTS)
-        return self._cached(key, lambda: frequency_response(self.vehicle, grid, excitation, speed=speed))
+        return self._cached(key, lambda: frequency_response(vehicle, grid, excitation, speed=speed))
+
+    def random_response(self, road_class: str, vehicle: Vehicle | None = None) -> RandomResponse:
+        vehicle = vehicle or self.vehicle
+        road = roads.iso8608(road_class)
+        return self._cached(("random", vehicle, road_class, self.speed), lambda: random_response(vehicle, road, self.speed))
+
+    def sweep(self, road_class: str, reference: Vehicle) -> Sweep:
+        """Comfort, road holding and working space over springs x dampers scaled around ``reference``."""
+        road = roads.iso8608(road_class)
+        return self._cached(("sweep", reference, road_class, self.speed), lambda: sweep(reference, road, self.speed, SWEEP_SPRINGS, SWEEP_DAMPERS))
 
     @property
     def road_is_harmonic(self) -> bool:
@@ -102,10 +120,11 @@ class Session:
         """Time to travel the road and then the wheelbase [s]."""
         return (self.road.length + self.vehicle.wheelbase) / self.speed
 
-    def time_response(self) -> TimeResponse:
+    def time_response(self, vehicle: Vehicle | None = None) -> TimeResponse:
+        vehicle = vehicle or self.vehicle
         mode = self.effective_time_mode()
         duration = self.transient_duration or self.default_duration()
-        key = ("time", self.vehicle, self.road, self.speed, mode, duration if mode == "transient" else None)
+        key = ("time", vehicle, self.road, self.speed, mode, duration if mode == "transient" else None)
         if mode == "steady_state":
-            return self._cached(key, lambda: steady_state_response(self.vehicle, self.road, self.speed))
-        return self._cached(key, lambda: simulate(self.vehicle, self.road, self.speed, duration))
+            return self._cached(key, lambda: steady_state_response(vehicle, self.road, self.speed))
+        return self._cached(key, lambda: simulate(vehicle, self.road, self.speed, duration))

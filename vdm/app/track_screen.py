@@ -5,8 +5,9 @@ from __future__ import annotations
 import html
 
 import ipywidgets as w
+import numpy as np
 
-from .. import roads
+from .. import ride, roads
 from ..plots import profile, psd
 from ..roads import SpectralRoad
 from .screen import Screen
@@ -52,6 +53,14 @@ ROAD_TYPES = {
     ]),
     "csv": ("Measured profile (CSV upload)", []),
 }
+
+
+def road_iri(road) -> float | None:
+    """IRI [m/km] of the road over ``[0, length]`` sampled every 50 mm; None if shorter than 11.25 m."""
+    if road.length < ride.IRI_INITIALISATION + ride.IRI_BASE:
+        return None
+    distance = np.arange(0.0, road.length, 0.05)
+    return ride.iri(distance, road(distance))
 
 
 class TrackScreen(Screen):
@@ -140,6 +149,9 @@ class TrackScreen(Screen):
         description = f"<b>{html.escape(road.name)}</b>"
         if isinstance(road, SpectralRoad):
             description += f" — RMS elevation {1000 * road.variance ** 0.5:.1f} mm over one period of {road.length:g} m"
+        self.roughness = road_iri(road)
+        if self.roughness is not None:
+            description += f" — IRI {self.roughness:.2f} m/km (ASTM E1926 golden car over 0 to {road.length:g} m)"
         self.summary.value = description
         show_figure(self.profile, profile(road, height=280))
         if isinstance(road, SpectralRoad):

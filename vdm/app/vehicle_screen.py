@@ -52,7 +52,7 @@ class VehicleScreen(Screen):
     """Parameters with units, presets, reset, JSON save/load, schematic and Table II."""
 
     title = "Vehicle"
-    depends_on = frozenset({"vehicle"})
+    depends_on = frozenset({"vehicle", "baseline"})
 
     def build(self):
         self.controls: dict[tuple[str, str], NumberControl] = {}
@@ -104,11 +104,19 @@ class VehicleScreen(Screen):
 
         return apply
 
-    def _load(self, vehicle: Vehicle) -> None:
-        """Show every value of ``vehicle`` in the controls, then apply it once."""
+    def _show_values(self, vehicle: Vehicle) -> None:
+        """Show every value of ``vehicle`` in the controls (no model call)."""
         for (group, field), control in self.controls.items():
             factor = next(spec[3] for spec in (BODY_FIELDS if group == "body" else AXLE_FIELDS) if spec[0] == field)
-            control.set(_display(vehicle, group, field, factor))
+            value = _display(vehicle, group, field, factor)
+            if control.value != value and not control.error.value:
+                control.set(value)
+
+    def _load(self, vehicle: Vehicle) -> None:
+        """Show every value of ``vehicle`` in the controls, then apply it once."""
+        for control in self.controls.values():
+            control.error.value = ""
+        self._show_values(vehicle)
         self.session.update(vehicle=vehicle)
         self.file_message.value = ""
 
@@ -128,7 +136,8 @@ class VehicleScreen(Screen):
     # ------------------------------------------------------------ output
     def render(self) -> None:
         vehicle = self.session.vehicle
-        show_figure(self.figure, schematic(vehicle, height=380))
+        self._show_values(vehicle)  # the design may have come from elsewhere (the trade-off map)
+        show_figure(self.figure, schematic(vehicle, baseline=self.session.baseline, height=380))
         statics = self.session.statics()
         self.table.value = table_html(table_ii(vehicle, self.session.modes(), statics), statics)
         payload = base64.b64encode(vehicle.to_json().encode()).decode()

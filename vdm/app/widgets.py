@@ -12,6 +12,7 @@ from typing import Callable
 import ipywidgets as w
 import numpy as np
 import plotly.graph_objects as go
+import plotly.utils
 
 log = logging.getLogger("vdm.app")
 
@@ -215,7 +216,7 @@ class SharedFigure:
 
         Returns False (nothing sent) when a full :meth:`show` is needed.
         """
-        if self.owner is not owner or key is None or key != self.key or len(series) != len(self.widget.data):
+        if self.owner is not owner or key is None or key != self.key or len(series) != len(self.widget.data) or not series:
             return False
         with self.widget.batch_update():
             for trace, (x, y) in zip(self.widget.data, series):
@@ -235,11 +236,12 @@ class SharedFigure:
         same_types = len(widget.data) == len(figure.data) and all(a.type == b.type for a, b in zip(widget.data, figure.data))
         specs = [trace.to_plotly_json() for trace in figure.data]
         data = [{key: spec.pop(key) for key in ("x", "y") if key in spec} for spec in specs]
+        specs = [json.dumps(spec, cls=plotly.utils.PlotlyJSONEncoder, sort_keys=True) for spec in specs]  # comparable, arrays included
         with widget.batch_update():
             if same_types and self.owner is owner:
                 for old, style, previous, values in zip(widget.data, specs, self._styles, data):
                     if style != previous:
-                        old.update({k: v for k, v in style.items() if k != "type"}, overwrite=True)
+                        old.update({k: v for k, v in json.loads(style).items() if k != "type"}, overwrite=True)
                     for key, value in values.items():
                         setattr(old, key, value)
             else:

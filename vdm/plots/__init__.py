@@ -11,3 +11,7 @@ from .responses import frequency_response, time_response
 from .road import profile, psd
 
 __all__ = ["schematic", "pose", "frequency_response", "time_response", "profile", "psd", "drive", "mode", "MAX_FRAMES"]
+
+from .ride import ride_psd, trade_off  # noqa: E402
+
+__all__ += ["ride_psd", "trade_off"]

@@ -74,6 +74,7 @@ def drive(
     max_time: float = 8.0,
     height: int = 420,
     progress=None,
+    baseline: Vehicle | None = None,
 ) -> go.Figure:
     """The car driving over the road with its computed response, animated client-side.
 
@@ -95,6 +96,8 @@ def drive(
         Frames per second of the animation, > 0.
     max_time : float
         Longest stretch of the ride shown [s] of simulated time, > 0 (cut to the response's length).
+    baseline : Vehicle, optional
+        A pinned design, drawn faintly at rest behind the moving car.
     progress : callable, optional
         Called as ``progress(done, total)`` while frames are built.
 
@@ -134,6 +137,8 @@ def drive(
             progress(k + 1, count)
     road_trace = go.Scatter(x=window, y=exaggeration * road_heights(0), mode="lines", line=dict(color="#7f7f7f", width=2), fill="tozeroy", fillcolor="rgba(127,127,127,0.15)", hoverinfo="skip", showlegend=False, name="road")
     figure = go.Figure(data=[road_trace, *pose_traces(pose(vehicle, q[0], u[0], exaggeration))], frames=frames)
+    if baseline is not None:  # added after the animated traces: frames address traces by position
+        figure.add_traces(pose_traces(pose(baseline), opacity=0.25, name_prefix="baseline "))
     top = max(vehicle.front.tire_radius + vehicle.front.spring_free_height, vehicle.rear.tire_radius + vehicle.rear.spring_free_height) + BODY_HEIGHT
     span = float(np.max(np.abs(response.coordinates["u"]))) * exaggeration
     figure.update_xaxes(range=[window[0], window[-1]], title_text="x from the CG [m] (car drives →)")
@@ -152,6 +157,7 @@ def mode(
     frames_per_cycle: int = 24,
     cycles: int = 4,
     height: int = 420,
+    baseline: Vehicle | None = None,
 ) -> go.Figure:
     """Mode ``index`` drawn on the vehicle as ``scale x shape x sin(omega t)``, animated client-side.
 
@@ -162,6 +168,8 @@ def mode(
         dominant coordinate swings +/- ``scale`` (m, or rad for a pitch mode).
     frames_per_cycle, cycles : int
         Frames in one period, and periods in the animation.
+    baseline : Vehicle, optional
+        A pinned design, drawn faintly at rest.
 
     Notes
     -----
@@ -179,6 +187,8 @@ def mode(
     phases = np.arange(frames_per_cycle * cycles) / frames_per_cycle * 2 * np.pi
     frames = [go.Frame(data=_frame_data(pose_xy(pose(vehicle, scale * shape * np.sin(p)))), name=str(k)) for k, p in enumerate(phases)]
     figure = go.Figure(data=pose_traces(pose(vehicle)), frames=frames)
+    if baseline is not None:
+        figure.add_traces(pose_traces(pose(baseline), opacity=0.25, name_prefix="baseline "))
     l_d, l_t = vehicle.front.cg_distance, vehicle.rear.cg_distance
     figure.add_trace(go.Scatter(x=[-l_t - BODY_OVERHANG - 0.4, l_d + BODY_OVERHANG + 0.4], y=[0, 0], mode="lines", line=dict(color="#7f7f7f", width=2), hoverinfo="skip", showlegend=False, name="road"))
     node = modes.node_position[index]

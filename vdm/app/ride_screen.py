@@ -1,0 +1,118 @@
+"""Screen 7, "Ride quality": comfort (ISO 2631-1), road holding and working space on an
+ISO 8608 road; flat-ride checks; response PSDs; the spring x damper trade-off map, whose
+points load their design when clicked."""
+
+from __future__ import annotations
+
+import html
+
+import ipywidgets as w
+import numpy as np
+
+from .. import ride
+from ..plots import ride_psd, trade_off
+from .response_screens import ResponseScreen
+from .widgets import NumberControl, show_figure
+
+
+class RideScreen(ResponseScreen):
+    """Numbers with their ISO band and rule-of-thumb verdicts, PSDs, and the trade-off map."""
+
+    title = "Ride quality"
+    depends_on = frozenset({"vehicle", "speed", "baseline"})
+
+    def build(self):
+        self.road_class = w.Dropdown(options=[(f"ISO 8608 class {c}", c) for c in "ABCDEFGH"], value="C", description="road")
+        self.road_class.observe(lambda _: self.refresh(), names="value")
+        self.travel = NumberControl("available suspension travel", "mm", 100, 20, 300, 5, to_si=1e-3, apply=self._travel)
+        self.numbers = w.HTML()
+        self.checks = w.HTML()
+        self.psd = w.Output()
+        self.reference = None
+        self._loading_from_map = False
+        help_text = w.HTML("<small>The map (below the tabs) sweeps both axles' springs ×0.5–2 and dampers ×0.5–4 around the design "
+                           "last set on the Vehicle screen; click a point to load that design.</small>")
+        return [w.HBox([self.road_class, self.speed.box]), self.travel.box, self.message, w.HBox([self.numbers, self.checks], layout=w.Layout(flex_flow="row wrap")), help_text, self.psd]
+
+    def _travel(self, value):
+        if not value > 0:
+            raise ValueError(f"travel must be a finite number > 0 m, got {value!r}")
+        self.refresh()
+
+    def render(self) -> None:
+        session, road_class = self.session, self.road_class.value
+        vehicle = session.vehicle
+        if not self._loading_from_map or self.reference is None:
+            self.reference = vehicle
+        self._loading_from_map = False
+        response = session.random_response(road_class)
+        baseline = session.baseline
+        baseline_response = session.random_response(road_class, baseline) if baseline is not None else None
+        self.numbers.value = numbers_html(vehicle, response, self.travel.si_value(), baseline, baseline_response)
+        self.checks.value = checks_html(ride.flat_ride(vehicle))
+        show_figure(self.psd, ride_psd(response, vehicle, baseline=baseline_response, baseline_vehicle=baseline, height=560))
+
+        grid = session.sweep(road_class, self.reference)
+
+        def point(car, result):
+            holding = ride.road_holding(result, car)
+            space = ride.working_space(result, self.travel.si_value())
+            return (ride.weighted_rms(result, car), max(holding["front"]["ratio"], holding["rear"]["ratio"]),
+                    max(space["front"]["three_sigma"], space["rear"]["three_sigma"]))
+
+        current = point(vehicle, response)
+        pinned = point(baseline, baseline_response) if baseline is not None else None
+        key = None  # the markers move with every change: always a full draw (cheap: 3 traces)
+        self.draw(key, [], lambda: trade_off(grid, current=current, baseline=pinned))
+        self.grid = grid
+        self.figure.data[0].on_click(self._clicked)
+
+    def _clicked(self, trace, points, selector) -> None:
+        if not points.point_inds:
+            return
+        i, j = divmod(points.point_inds[0], self.grid.damping_scale.size)
+        self._loading_from_map = True
+        try:
+            self.session.update(vehicle=self.grid.design(self.reference, i, j))
+        except Exception as error:  # noqa: BLE001 - a click must never kill the kernel
+            self.report(f"could not load that design: {error}")
+
+
+def numbers_html(vehicle, response, travel, baseline=None, baseline_response=None) -> str:
+    """Comfort, road holding and working space with their ISO band / verdict (and the baseline's)."""
+
+    def measures(car, result):
+        a_w = ride.weighted_rms(result, car)
+        a_cg = ride.weighted_rms(result, car, position=0.0)
+        holding = ride.road_holding(result, car)
+        space = ride.working_space(result, travel)
+        return a_w, a_cg, holding, space
+
+    rows = []
+    for label, car, result in (("this design", vehicle, response), ("baseline", baseline, baseline_response)):
+        if car is None:
+            continue
+        a_w, a_cg, holding, space = measures(car, result)
+        reactions = " / ".join(ride.comfort_reactions(a_w))
+        rows.append(
+            f"<tr><th colspan=3 style='text-align:left'>{label}</th></tr>"
+            f"<tr><td>comfort a<sub>w</sub> (Wk) at the driver's seat</td><td>{a_w:.3f} m/s²</td><td>{html.escape(reactions)} (ISO 2631-1 Annex C)</td></tr>"
+            f"<tr><td>comfort a<sub>w</sub> (Wk) at the CG</td><td>{a_cg:.3f} m/s²</td><td>{html.escape(' / '.join(ride.comfort_reactions(a_cg)))}</td></tr>"
+        )
+        for side in ("front", "rear"):
+            h, s = holding[side], space[side]
+            verdict = "fits" if s["meets"] else "exceeds the travel"
+            rows.append(
+                f"<tr><td>{side} tyre load RMS / static</td><td>{h['ratio']:.3f}</td><td>lift-off probability {100 * h['lift_off_probability']:.2g} % (Gaussian)</td></tr>"
+                f"<tr><td>{side} suspension 3σ deflection</td><td>{1000 * s['three_sigma']:.0f} mm</td><td>{verdict}: {1000 * s['travel']:.0f} mm available</td></tr>"
+            )
+    return "<table class='vdm-stats' style='font-size:13px'>" + "".join(rows) + "</table>"
+
+
+def checks_html(checks: dict) -> str:
+    """Olley's flat-ride checks (Gillespie ch. 5) with their rule and verdict."""
+    rows = "".join(
+        f"<tr><td>{html.escape(name.replace('_', ' '))}</td><td>{float(c['value']):.3f}</td><td>{'✓' if c['meets'] else '✗'}</td><td><small>{html.escape(c['rule'])}</small></td></tr>"
+        for name, c in checks.items()
+    )
+    return "<table class='vdm-stats' style='font-size:13px'><tr><th colspan=4 style='text-align:left'>Flat-ride checks (Olley, after Gillespie ch. 5)</th></tr>" + rows + "</table>"
