@@ -72,3 +72,16 @@ def launch_chromium(playwright):
 
 def python() -> str:
     return sys.executable
+
+
+@contextlib.contextmanager
+def jupyterlab(root: Path, port: int | None = None, log: Path | None = None):
+    """JupyterLab on ``root`` with no token, the app exposed as ``window.jupyterapp`` for tests."""
+    port = port or free_port()
+    command = [
+        sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}", "--ServerApp.ip=localhost",
+        "--ServerApp.token=", "--ServerApp.password=", "--ServerApp.disable_check_xsrf=True", "--allow-root",
+        f"--ServerApp.root_dir={root}", "--LabApp.expose_app_in_browser=True", "--LabServerApp.open_browser=False",
+    ]
+    with running(command, port, log=log, cwd=root):
+        yield f"http://localhost:{port}/"
