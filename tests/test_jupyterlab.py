@@ -2,6 +2,7 @@
 figures render and respond. JupyterLab is started here; headless Debian Chromium; fails,
 never skips, without Chromium."""
 
+import shutil
 from pathlib import Path
 
 import playwright.sync_api as playwright_api
@@ -24,7 +25,11 @@ LAST_PLOT_Y = """() => {
 
 @pytest.fixture(scope="module")
 def lab_page(tmp_path_factory):
-    with jupyterlab(ROOT, log=tmp_path_factory.mktemp("lab") / "lab.log") as url, playwright_api.sync_playwright() as p:
+    # a copy, so JupyterLab's autosave can never write outputs into the committed notebook
+    root = tmp_path_factory.mktemp("lab-root")
+    (root / LAB).parent.mkdir(parents=True)
+    shutil.copy(ROOT / LAB, root / LAB)
+    with jupyterlab(root, log=root / "lab.log") as url, playwright_api.sync_playwright() as p:
         browser = launch_chromium(p)
         page = browser.new_page(viewport={"width": 1400, "height": 1000})
         page.requests = []
