@@ -122,3 +122,19 @@ def test_no_request_leaves_localhost_and_no_source_or_traceback(page):
     text = page.content()
     assert "Traceback" not in text
     assert "import vdm.app" not in text and "vdm.app.build()" not in text
+
+
+def test_only_the_app_is_served(server):
+    """No notebook source, repository file or contents API is reachable (file_allowlist empty)."""
+    import http.client
+    from urllib.parse import urlparse
+
+    address = urlparse(server)
+    for path in ("/voila/files/dashboard.ipynb", "/voila/files/../README.md", "/api/contents", "/api/contents/README.md", "/files/README.md", "/voila/tree", "/tree", "/lab"):
+        connection = http.client.HTTPConnection(address.hostname, address.port, timeout=30)
+        connection.request("GET", path)
+        response = connection.getresponse()
+        body = response.read().decode(errors="replace")
+        connection.close()
+        assert response.status != 200, (path, response.status)
+        assert '"cells"' not in body and "vertical dynamics of road vehicles" not in body, path
