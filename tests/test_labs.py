@@ -3,8 +3,6 @@ no message gives the answer away, and the design exercise of lab 5 can be met.""
 
 import dataclasses
 
-import numpy as np
-import pytest
 
 import vdm
 from vdm import ride, roads

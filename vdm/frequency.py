@@ -30,6 +30,7 @@ import scipy.signal
 from .model import matrices
 from .outputs import OUTPUT_NAMES, check_output, check_quantity, output_map
 from .parameters import Vehicle
+from .validation import positive
 
 __all__ = ["EXCITATIONS", "FrequencyResponse", "frequency_response", "amplitude", "phase_deg"]
 
@@ -39,11 +40,7 @@ EXCITATIONS = ("in_phase", "anti_phase", "front", "rear", "road")
 
 def check_speed(speed) -> float:
     """Return ``speed`` [m/s] as a float, or raise ``ValueError`` unless finite and > 0."""
-    if isinstance(speed, bool) or not isinstance(speed, (int, float, np.floating, np.integer)):
-        raise ValueError(f"speed must be a finite number > 0 m/s, got {speed!r}")
-    if not np.isfinite(speed) or speed <= 0:
-        raise ValueError(f"speed must be a finite number > 0 m/s, got {speed!r}")
-    return float(speed)
+    return positive("speed", speed, "m/s")
 
 
 def check_frequencies(frequency_hz) -> np.ndarray:

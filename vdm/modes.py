@@ -16,7 +16,6 @@ and ``f_d = 0``.
 from __future__ import annotations
 
 import dataclasses
-import itertools
 
 import numpy as np
 import scipy.linalg

@@ -29,6 +29,7 @@ from .outputs import check_output, check_quantity
 from .parameters import Vehicle
 from .statics import static_deflection
 from .time_response import TimeResponse, propagate
+from .validation import positive
 
 __all__ = [
     "ISO8608_BAND",
@@ -272,8 +273,7 @@ def working_space(response: RandomResponse, travel: float) -> dict:
     Returns, per side: ``rms`` [m], ``three_sigma`` [m], ``travel`` [m],
     ``ratio`` (3 sigma / travel) and ``meets`` (3 sigma <= travel).
     """
-    if not (isinstance(travel, (int, float)) and math.isfinite(travel) and travel > 0):
-        raise ValueError(f"travel must be a finite number > 0 m, got {travel!r}")
+    travel = positive("travel", travel, "m")
     result = {}
     for side in ("front", "rear"):
         rms = response.rms(f"{side}_suspension_deflection")

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import dataclasses
-import math
-
 from .parameters import Vehicle
+from .validation import positive
 
 __all__ = ["StaticDeflection", "static_deflection", "STANDARD_GRAVITY"]
 
@@ -78,8 +77,7 @@ def static_deflection(vehicle: Vehicle, g: float = STANDARD_GRAVITY) -> StaticDe
     StaticDeflection
         Loads [N], compressions [m] and heights [m].
     """
-    if isinstance(g, bool) or not isinstance(g, (int, float)) or not math.isfinite(g) or g <= 0:
-        raise ValueError(f"g must be a finite number > 0 m/s^2, got {g!r}")
+    g = positive("g", g, "m/s^2")
     front, rear = vehicle.front, vehicle.rear
     wheelbase = vehicle.wheelbase
     front_axle_load = vehicle.mass * g * rear.cg_distance / wheelbase

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import numbers
 
 import numpy as np
 import scipy.linalg
@@ -30,6 +29,7 @@ from .modes import modal_analysis
 from .outputs import OUTPUT_NAMES, QUANTITIES, FORCE_OUTPUTS, OutputMap, check_output, check_quantity, output_map
 from .parameters import Vehicle
 from .roads import HarmonicRoad, Road
+from .validation import positive
 
 __all__ = ["TimeResponse", "OutputStatistics", "steady_state_response", "simulate", "MAX_SAMPLES"]
 
@@ -115,12 +115,6 @@ class TimeResponse:
         return stats
 
 
-def _positive(name: str, value, unit: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value) or value <= 0:
-        raise ValueError(f"{name} must be a finite number > 0 {unit}, got {value!r}")
-    return float(value)
-
-
 def _fastest_frequency(vehicle: Vehicle, road: Road, speed: float) -> float:
     """Fastest content to resolve [Hz]: the top natural frequency or the road's, ``V / shortest feature``."""
     fastest = float(modal_analysis(vehicle).natural_frequency_hz.max())
@@ -182,12 +176,12 @@ def steady_state_response(vehicle: Vehicle, road: HarmonicRoad, speed: float, du
             "use simulate for events and measured profiles"
         )
     speed = check_speed(speed)
-    duration = road.length / speed if duration is None else _positive("duration", duration, "s")
+    duration = road.length / speed if duration is None else positive("duration", duration, "s")
     fastest = _fastest_frequency(vehicle, road, speed)
     if sample_rate is None:
         sample_rate = DEFAULT_SAMPLES_PER_PERIOD * fastest
     else:
-        _check_rate(_positive("sample_rate", sample_rate, "Hz"), fastest, "sample_rate")
+        _check_rate(positive("sample_rate", sample_rate, "Hz"), fastest, "sample_rate")
     time = _time_grid(duration, 1.0 / sample_rate)
 
     omega = 2 * np.pi * road.wavenumber * speed
@@ -291,12 +285,12 @@ def simulate(vehicle: Vehicle, road: Road, speed: float, duration: float, dt: fl
         at most 1/4 of it.
     """
     speed = check_speed(speed)
-    duration = _positive("duration", duration, "s")
+    duration = positive("duration", duration, "s")
     fastest = _fastest_frequency(vehicle, road, speed)
     if dt is None:
         dt = 1.0 / (DEFAULT_SAMPLES_PER_PERIOD * fastest)
     else:
-        _check_rate(1.0 / _positive("dt", dt, "s"), fastest, "the sample rate 1/dt =")
+        _check_rate(1.0 / positive("dt", dt, "s"), fastest, "the sample rate 1/dt =")
     time = _time_grid(duration, dt)
     u = road_inputs(road, vehicle, speed, time)
 

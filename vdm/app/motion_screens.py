@@ -16,7 +16,7 @@ import numpy as np
 from ..plots import MAX_FRAMES, drive, mode
 from ..plots.animation import frame_count
 from .screen import Screen
-from .widgets import NumberControl, error_html, log, show_figure
+from .widgets import NumberControl, log, show_figure
 
 
 class AnimationScreen(Screen):

@@ -17,6 +17,7 @@ from ..plots import frequency_response, time_response
 from ..plots.responses import frequency_series, time_series
 from ..plots.theme import OUTPUT_LABELS
 from .screen import Screen
+from ..validation import positive
 from .widgets import NumberControl, SharedFigure
 
 QUANTITY_OPTIONS = [("displacement", "displacement"), ("velocity", "velocity"), ("acceleration", "acceleration")]
@@ -86,9 +87,7 @@ class TimeScreen(ResponseScreen):
 
     @staticmethod
     def _duration(value):
-        if not value > 0:
-            raise ValueError(f"duration must be a finite number > 0 s, got {value!r}")
-        return value
+        return positive("duration", value, "s")
 
     def render(self) -> None:
         session = self.session

@@ -7,10 +7,10 @@ from __future__ import annotations
 import html
 
 import ipywidgets as w
-import numpy as np
 
 from .. import ride
 from ..plots import ride_psd, trade_off
+from ..validation import positive
 from .response_screens import ResponseScreen
 from .widgets import NumberControl, show_figure
 
@@ -35,8 +35,7 @@ class RideScreen(ResponseScreen):
         return [w.HBox([self.road_class, self.speed.box]), self.travel.box, self.message, w.HBox([self.numbers, self.checks], layout=w.Layout(flex_flow="row wrap")), help_text, self.psd]
 
     def _travel(self, value):
-        if not value > 0:
-            raise ValueError(f"travel must be a finite number > 0 m, got {value!r}")
+        positive("travel", value, "m")
         self.refresh()
 
     def render(self) -> None:

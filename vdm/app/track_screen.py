@@ -11,7 +11,7 @@ from .. import ride, roads
 from ..plots import profile, psd
 from ..roads import SpectralRoad
 from .screen import Screen
-from .widgets import NumberControl, error_html, show_figure
+from .widgets import NumberControl, show_figure
 
 #: road type -> (label, [(parameter, label, unit, factor to SI, default, min, max, step, integer)])
 ROAD_TYPES = {

@@ -144,15 +144,13 @@ class NumberControl:
     def _run(self) -> None:
         if self._apply is None:
             return
-        try:
+
+        @guarded(self.show_error)
+        def apply():
             self._apply(self.si_value())
-        except (ValueError, TypeError) as error:
-            self.show_error(str(error))
-        except Exception as error:  # noqa: BLE001 - never let a callback kill the kernel
-            log.exception("control %s failed", self.label.value)
-            self.show_error(f"internal error ({type(error).__name__}); the last good result is kept")
-        else:
             self.error.value = ""
+
+        apply()
 
 
 def figure_bundle(figure: go.Figure) -> dict:

@@ -17,6 +17,7 @@ from ..modes import ModalAnalysis
 from ..parameters import Vehicle
 from ..roads import Road
 from ..time_response import TimeResponse
+from ..validation import positive
 from .car import BODY_HEIGHT, BODY_OVERHANG, pose, pose_traces, pose_xy
 from .theme import apply_theme
 
@@ -106,9 +107,7 @@ def drive(
     ValueError
         A parameter out of range, or more than :data:`MAX_FRAMES` frames needed.
     """
-    for name, value in (("playback", playback), ("exaggeration", exaggeration), ("fps", fps), ("max_time", max_time)):
-        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-            raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+    playback, exaggeration, fps, max_time = (positive(name, value) for name, value in (("playback", playback), ("exaggeration", exaggeration), ("fps", fps), ("max_time", max_time)))
     duration = min(max_time, float(response.time[-1]))
     count = frame_count(duration, fps, playback)
     if count > MAX_FRAMES:
@@ -178,8 +177,7 @@ def mode(
     """
     if not 0 <= index < 4:
         raise ValueError(f"mode index must be 0 to 3, got {index!r}")
-    if not (isinstance(scale, (int, float)) and math.isfinite(scale) and scale > 0):
-        raise ValueError(f"scale must be a finite number > 0, got {scale!r}")
+    scale = positive("scale", scale)
     frequency = float(modes.natural_frequency_hz[index])
     period = 1.0 / frequency
     shown_period = max(period, 1.2)
