@@ -56,6 +56,14 @@ def test_drive_animation_frames_follow_the_response():
         assert figure.frames[k].data[-1].y[0] == pytest.approx(expected, abs=2e-4)
     with pytest.raises(ValueError, match="fps must be a finite number > 0"):
         plots.drive(vehicle, response, road, fps=0)
+    # a pinned baseline rides along: its CG follows its own response
+    softer = vdm.presets.paper_as_printed()
+    other = vdm.simulate(softer, road, 10.0, 2.0)
+    both = plots.drive(vehicle, response, road, playback=1.0, exaggeration=2.0, fps=10, max_time=2.0, baseline=softer, baseline_response=other)
+    assert len(both.frames[0].data) == 11 and len(both.data) == 11
+    static_other = plots.pose(softer).cg[1]
+    expected = static_other + 2.0 * np.interp(1.2, other.time, other.get("body"))
+    assert both.frames[12].data[-1].y[0] == pytest.approx(expected, abs=2e-4)
 
 
 def test_mode_animation_has_node_and_title():
@@ -64,6 +72,9 @@ def test_mode_animation_has_node_and_title():
     figure = plots.mode(vehicle, modes, 1, scale=0.05)
     assert figure.layout.title.text.startswith("mode 2: pitch, 1.14 Hz")
     assert any(abs(s.x0 - modes.node_position[1]) < 1e-9 for s in figure.layout.shapes)
+    pinned = vdm.presets.suv()
+    both = plots.mode(vehicle, modes, 0, scale=0.05, baseline=pinned, baseline_modes=vdm.modal_analysis(pinned))
+    assert len(both.frames[0].data) == 10 and len(both.data) == 11  # 5 + 5 animated traces, plus the road
     with pytest.raises(ValueError, match="mode index must be 0 to 3"):
         plots.mode(vehicle, modes, 4)
 

@@ -46,6 +46,7 @@ class AnimationScreen(Screen):
         duration = min(options["max_time"], float(response.time[-1]))
         count = frame_count(duration, options["fps"], options["playback"]) if all(v > 0 for v in options.values()) else 0
         vehicle, road, baseline = session.vehicle, session.road, session.baseline
+        baseline_response = session.time_response(baseline) if baseline is not None else None
         self._generation += 1
         generation = self._generation
 
@@ -55,7 +56,7 @@ class AnimationScreen(Screen):
 
         def build():
             try:
-                figure = drive(vehicle, response, road, progress=progress, baseline=baseline, **options)
+                figure = drive(vehicle, response, road, progress=progress, baseline=baseline, baseline_response=baseline_response, **options)
             except (ValueError, TypeError) as error:
                 if generation == self._generation:
                     self.report(str(error))
@@ -102,7 +103,9 @@ class ModesScreen(Screen):
         modes = self.session.modes()
         self.choice.options = [(f"mode {k + 1}: {label} ({f:.2f} Hz)", k) for k, (label, f) in enumerate(zip(modes.labels, modes.natural_frequency_hz))]
         self.table.value = modes_html(modes)
-        show_figure(self.figure, mode(self.session.vehicle, modes, self.choice.value, scale=self.scale.si_value(), baseline=self.session.baseline))
+        baseline = self.session.baseline
+        baseline_modes = self.session.modes(baseline) if baseline is not None else None
+        show_figure(self.figure, mode(self.session.vehicle, modes, self.choice.value, scale=self.scale.si_value(), baseline=baseline, baseline_modes=baseline_modes))
 
 
 def modes_html(modes) -> str:

@@ -76,6 +76,7 @@ def drive(
     height: int = 420,
     progress=None,
     baseline: Vehicle | None = None,
+    baseline_response: TimeResponse | None = None,
 ) -> go.Figure:
     """The car driving over the road with its computed response, animated client-side.
 
@@ -98,7 +99,8 @@ def drive(
     max_time : float
         Longest stretch of the ride shown [s] of simulated time, > 0 (cut to the response's length).
     baseline : Vehicle, optional
-        A pinned design, drawn faintly at rest behind the moving car.
+        A pinned design, drawn faintly: riding the same road with
+        ``baseline_response`` (its response on ``road``), or at rest without it.
     progress : callable, optional
         Called as ``progress(done, total)`` while frames are built.
 
@@ -116,7 +118,12 @@ def drive(
             f"at most {MAX_FRAMES} are allowed: lower fps or max_time, or raise the playback speed"
         )
     times = np.arange(count) * playback / fps
-    q = np.column_stack([np.interp(times, response.time, response.coordinates["q"][:, i]) for i in range(4)])
+    def sampled(result):
+        return np.column_stack([np.interp(times, result.time, result.coordinates["q"][:, i]) for i in range(4)])
+
+    q = sampled(response)
+    riding_baseline = baseline is not None and baseline_response is not None
+    q_baseline = sampled(baseline_response) if riding_baseline else None
     u = np.column_stack([np.interp(times, response.time, response.coordinates["u"][:, i]) for i in range(2)])
     l_d, l_t = vehicle.front.cg_distance, vehicle.rear.cg_distance
     window = np.linspace(-l_t - BODY_OVERHANG - 2.0, l_d + BODY_OVERHANG + 2.0, _ROAD_POINTS)
@@ -131,13 +138,16 @@ def drive(
     frames = []
     for k in range(count):
         xy = [(window, exaggeration * road_heights(k)), *pose_xy(pose(vehicle, q[k], u[k], exaggeration))]
+        if riding_baseline:
+            xy += pose_xy(pose(baseline, q_baseline[k], u[k], exaggeration))
         frames.append(go.Frame(data=_frame_data(xy), name=str(k)))
         if progress is not None and (k % 20 == 0 or k == count - 1):
             progress(k + 1, count)
     road_trace = go.Scatter(x=window, y=exaggeration * road_heights(0), mode="lines", line=dict(color="#7f7f7f", width=2), fill="tozeroy", fillcolor="rgba(127,127,127,0.15)", hoverinfo="skip", showlegend=False, name="road")
     figure = go.Figure(data=[road_trace, *pose_traces(pose(vehicle, q[0], u[0], exaggeration))], frames=frames)
-    if baseline is not None:  # added after the animated traces: frames address traces by position
-        figure.add_traces(pose_traces(pose(baseline), opacity=0.25, name_prefix="baseline "))
+    if baseline is not None:  # after the current car's traces: frames address traces by position
+        start = (q_baseline[0], u[0], exaggeration) if riding_baseline else ()
+        figure.add_traces(pose_traces(pose(baseline, *start), opacity=0.25, name_prefix="baseline "))
     top = max(vehicle.front.tire_radius + vehicle.front.spring_free_height, vehicle.rear.tire_radius + vehicle.rear.spring_free_height) + BODY_HEIGHT
     span = float(np.max(np.abs(response.coordinates["u"]))) * exaggeration
     figure.update_xaxes(range=[window[0], window[-1]], title_text="x from the CG [m] (car drives →)")
@@ -157,6 +167,7 @@ def mode(
     cycles: int = 4,
     height: int = 420,
     baseline: Vehicle | None = None,
+    baseline_modes: ModalAnalysis | None = None,
 ) -> go.Figure:
     """Mode ``index`` drawn on the vehicle as ``scale x shape x sin(omega t)``, animated client-side.
 
@@ -168,7 +179,8 @@ def mode(
     frames_per_cycle, cycles : int
         Frames in one period, and periods in the animation.
     baseline : Vehicle, optional
-        A pinned design, drawn faintly at rest.
+        A pinned design, drawn faintly: moving in its own mode ``index`` (same
+        phase) if ``baseline_modes`` is given, else at rest.
 
     Notes
     -----
@@ -183,9 +195,16 @@ def mode(
     shown_period = max(period, 1.2)
     shape = modes.shapes[:, index]
     phases = np.arange(frames_per_cycle * cycles) / frames_per_cycle * 2 * np.pi
-    frames = [go.Frame(data=_frame_data(pose_xy(pose(vehicle, scale * shape * np.sin(p)))), name=str(k)) for k, p in enumerate(phases)]
+    moving_baseline = baseline is not None and baseline_modes is not None
+    baseline_shape = baseline_modes.shapes[:, index] if moving_baseline else None
+
+    def frame_xy(phase):
+        xy = pose_xy(pose(vehicle, scale * shape * np.sin(phase)))
+        return xy + pose_xy(pose(baseline, scale * baseline_shape * np.sin(phase))) if moving_baseline else xy
+
+    frames = [go.Frame(data=_frame_data(frame_xy(p)), name=str(k)) for k, p in enumerate(phases)]
     figure = go.Figure(data=pose_traces(pose(vehicle)), frames=frames)
-    if baseline is not None:
+    if baseline is not None:  # after the current car's traces: frames address traces by position
         figure.add_traces(pose_traces(pose(baseline), opacity=0.25, name_prefix="baseline "))
     l_d, l_t = vehicle.front.cg_distance, vehicle.rear.cg_distance
     figure.add_trace(go.Scatter(x=[-l_t - BODY_OVERHANG - 0.4, l_d + BODY_OVERHANG + 0.4], y=[0, 0], mode="lines", line=dict(color="#7f7f7f", width=2), hoverinfo="skip", showlegend=False, name="road"))
