@@ -23,29 +23,45 @@ LAST_PLOT_Y = """() => {
 }"""
 
 
+DASHBOARD = "notebooks/dashboard.ipynb"
+
+
 @pytest.fixture(scope="module")
-def lab_page(tmp_path_factory):
-    # a copy, so JupyterLab's autosave can never write outputs into the committed notebook
+def lab_server(tmp_path_factory):
+    """JupyterLab on copies of the notebooks, so its autosave can never touch the committed ones."""
     root = tmp_path_factory.mktemp("lab-root")
-    (root / LAB).parent.mkdir(parents=True)
-    shutil.copy(ROOT / LAB, root / LAB)
+    for notebook in (LAB, DASHBOARD):
+        (root / notebook).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy(ROOT / notebook, root / notebook)
     with jupyterlab(root, log=root / "lab.log") as url, playwright_api.sync_playwright() as p:
         browser = launch_chromium(p)
-        page = browser.new_page(viewport={"width": 1400, "height": 1000})
-        page.requests = []
-        page.on("request", lambda request: page.requests.append(request.url))
-        page.goto(url + "lab/tree/" + LAB, wait_until="domcontentloaded", timeout=180_000)
-        page.wait_for_function("() => window.jupyterapp && document.querySelector('.jp-Notebook .jp-Cell') !== null", timeout=180_000)
-        page.wait_for_function(
-            "() => { const w = window.jupyterapp.shell.currentWidget; return w && w.sessionContext && w.sessionContext.session && w.sessionContext.session.kernel; }",
-            timeout=180_000,
-        )
-        page.wait_for_timeout(2000)
-        page.evaluate("window.jupyterapp.commands.execute('notebook:run-all-cells')")
-        page.wait_for_function("() => document.querySelectorAll('.jp-Notebook .js-plotly-plot').length >= 2 && document.querySelector('.jp-Notebook .widget-slider') !== null", timeout=240_000)
-        page.wait_for_function(f"() => ({LAST_PLOT_Y})() !== null", timeout=120_000)
-        yield page
+        yield url, browser
         browser.close()
+
+
+def open_and_run(url, browser, notebook):
+    """Open ``notebook`` in JupyterLab, wait for its kernel, run all cells."""
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    page.requests = []
+    page.on("request", lambda request: page.requests.append(request.url))
+    page.goto(url + "lab/tree/" + notebook, wait_until="domcontentloaded", timeout=180_000)
+    page.wait_for_function("() => window.jupyterapp && document.querySelector('.jp-Notebook .jp-Cell') !== null", timeout=180_000)
+    page.wait_for_function(
+        "() => { const w = window.jupyterapp.shell.currentWidget; return w && w.sessionContext && w.sessionContext.session && w.sessionContext.session.kernel; }",
+        timeout=180_000,
+    )
+    page.wait_for_timeout(2000)
+    page.evaluate("window.jupyterapp.commands.execute('notebook:run-all-cells')")
+    return page
+
+
+@pytest.fixture(scope="module")
+def lab_page(lab_server):
+    page = open_and_run(*lab_server, LAB)
+    page.wait_for_function("() => document.querySelectorAll('.jp-Notebook .js-plotly-plot').length >= 2 && document.querySelector('.jp-Notebook .widget-slider') !== null", timeout=240_000)
+    page.wait_for_function(f"() => ({LAST_PLOT_Y})() !== null", timeout=120_000)
+    yield page
+    page.close()
 
 
 def test_lab_figures_and_sliders_render_in_jupyterlab(lab_page):
@@ -70,3 +86,13 @@ def test_lab_slider_changes_the_plot(lab_page):
 def test_lab_page_stays_on_localhost(lab_page):
     outside = [url for url in lab_page.requests if not url.startswith(LOCAL_PREFIXES)]
     assert outside == []
+
+
+def test_the_dashboard_notebook_runs_in_jupyterlab_too(lab_server):
+    page = open_and_run(*lab_server, DASHBOARD)
+    page.wait_for_selector(".jp-Notebook .lm-TabBar-tab >> text=Frequency response", timeout=240_000)
+    page.wait_for_selector(".jp-Notebook .js-plotly-plot", state="attached", timeout=120_000)  # the Vehicle schematic
+    page.screenshot(path=str(ROOT / "docs" / "screenshots" / "jupyterlab-dashboard.png"))
+    page.locator(".jp-Notebook .lm-TabBar-tab", has_text="Frequency response").first.click()
+    page.wait_for_function("() => [...document.querySelectorAll('.jp-Notebook .js-plotly-plot')].some(g => g.offsetParent !== null && g._fullData && g._fullData.length >= 8)", timeout=120_000)
+    page.close()
