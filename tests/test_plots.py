@@ -85,5 +85,8 @@ def test_road_figures():
     assert figure.layout.xaxis.type == "log" and figure.layout.yaxis.type == "log"
     np.testing.assert_allclose(figure.data[1].y, road.amplitude**2 * road.length / 2)
     np.testing.assert_allclose(figure.data[1].y, road.psd(road.wavenumber))
+    # the sampled profile's periodogram lands on the harmonics (one period, no leakage)
+    np.testing.assert_allclose(figure.data[2].x, road.wavenumber, rtol=1e-9)
+    np.testing.assert_allclose(figure.data[2].y, road.psd(road.wavenumber), rtol=1e-6)
     profile = plots.profile(road)
     np.testing.assert_allclose(profile.data[0].y, 1000 * road(profile.data[0].x))

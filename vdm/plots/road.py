@@ -33,29 +33,32 @@ def profile(road: Road, *, baseline: Road | None = None, height: int = 300, poin
     return apply_theme(figure, height=height)
 
 
-def welch_psd(road: Road, spacing: float | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Welch estimate of the elevation PSD [m^2 per cycle/m] against wavenumber [cycles/m].
+def periodogram_psd(road: Road, spacing: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """One-sided periodogram of the sampled profile [m^2 per cycle/m] against wavenumber [cycles/m].
 
-    One period sampled at ``spacing`` [m] (default: 8 samples per shortest
-    wavelength), Hann segments of a quarter of the length.
+    Exactly one period (``road.length``) sampled every ``spacing`` [m] (default:
+    8 samples per shortest wavelength), rectangular window: a periodic profile
+    has no leakage then, and its bins fall on the harmonics ``k / length``.
+    (A Welch estimate with shorter segments leaks the steep low-wavenumber PSD
+    upwards by an order of magnitude in its first bins.)
     """
     spacing = spacing or (road.shortest_feature or road.length / 1000) / 8
-    distance = np.arange(0.0, road.length, spacing)
-    segment = max(16, distance.size // 4)
-    wavenumber, estimate = scipy.signal.welch(road(distance), fs=1.0 / spacing, nperseg=segment)
+    distance = np.arange(0.0, road.length, road.length / round(road.length / spacing))
+    wavenumber, estimate = scipy.signal.periodogram(road(distance), fs=1.0 / (distance[1] - distance[0]), window="boxcar", detrend=False)
     return wavenumber[1:], estimate[1:]
 
 
 def psd(road: SpectralRoad, *, height: int = 320) -> go.Figure:
-    """The road's PSD: the target formula, the synthesised harmonics, and a Welch estimate, on log axes."""
+    """The road's PSD on log axes: the target formula, the synthesised harmonics ``A_k^2 L / 2``,
+    and the periodogram of the sampled profile (which lands on the harmonics)."""
     n = road.wavenumber
     figure = go.Figure()
     dense = np.geomspace(n.min() / 2, n.max() * 2, 300)
     figure.add_trace(go.Scatter(x=dense, y=road.psd(dense), name="target G(n)", line=dict(color="#d62728", width=2), hovertemplate="%{x:.3g} c/m<br>%{y:.3g} m²/(c/m)<extra>target</extra>"))
     figure.add_trace(go.Scatter(x=n, y=road.amplitude**2 * road.length / 2, mode="markers", name="harmonics A²L/2", marker=dict(size=5, color="#1f77b4"), hovertemplate="%{x:.3g} c/m<br>%{y:.3g} m²/(c/m)<extra>harmonic</extra>"))
-    wavenumber, estimate = welch_psd(road)
-    keep = (wavenumber >= n.min()) & (wavenumber <= n.max())
-    figure.add_trace(go.Scatter(x=wavenumber[keep], y=estimate[keep], name="profile (Welch)", line=dict(color="#7f7f7f", width=1), hovertemplate="%{x:.3g} c/m<br>%{y:.3g} m²/(c/m)<extra>Welch</extra>"))
+    wavenumber, estimate = periodogram_psd(road)
+    keep = (wavenumber >= n.min() * 0.999) & (wavenumber <= n.max() * 1.001)
+    figure.add_trace(go.Scatter(x=wavenumber[keep], y=estimate[keep], mode="markers", name="sampled profile (periodogram)", marker=dict(symbol="circle-open", size=9, color="#7f7f7f"), hovertemplate="%{x:.3g} c/m<br>%{y:.3g} m²/(c/m)<extra>periodogram</extra>"))
     figure.update_xaxes(type="log", title_text="wavenumber n [cycles/m]")
     figure.update_yaxes(type="log", title_text="PSD [m² per cycle/m]", exponentformat="power")
     return apply_theme(figure, height=height)
