@@ -12,12 +12,13 @@ import html
 import ipywidgets as w
 import plotly.graph_objects as go
 
+from ..frequency import check_speed
 from ..outputs import FORCE_OUTPUTS, OUTPUT_NAMES, unit
 from ..plots import frequency_response, time_response
 from ..plots.responses import frequency_series, time_series
 from ..plots.theme import OUTPUT_LABELS
-from .screen import Screen
 from ..validation import positive
+from .screen import Screen
 from .widgets import NumberControl, SharedFigure
 
 QUANTITY_OPTIONS = [("displacement", "displacement"), ("velocity", "velocity"), ("acceleration", "acceleration")]
@@ -30,8 +31,6 @@ def speed_control(session) -> NumberControl:
     control.box.children = (*control.box.children[:4], metres, control.box.children[4])
 
     def apply(value):
-        from ..frequency import check_speed
-
         session.update(speed=check_speed(value))
         metres.value = f"= {session.speed:.2f} m/s"
 
@@ -97,7 +96,6 @@ class TimeScreen(ResponseScreen):
             self.note.value = "<small>this road is not harmonic: it is ridden as a transient from rest</small>"
         else:
             self.note.value = ""
-        self.current = (response, outputs, self.quantity.value)
         baseline = session.time_response(session.baseline) if session.baseline is not None else None
         options = dict(quantity=self.quantity.value, against=self.against.value, baseline=baseline)
         key = (tuple(outputs), options["quantity"], options["against"], response.kind, baseline is not None)
@@ -173,7 +171,6 @@ class FrequencyScreen(ResponseScreen):
         key = (tuple(outputs), options["quantity"], options["db"], self.frequency_axis.value, tuple(modes.natural_frequency_hz), frf.frequency_hz[-1], baseline is not None)
         self.draw(key, frequency_series(frf, outputs, **options), lambda: frequency_response(
             frf, outputs, log_frequency=self.frequency_axis.value, natural_frequencies_hz=modes.natural_frequency_hz, **options))
-        self.current = (frf, outputs, self.quantity.value)
         rows = []
         for name in outputs:
             peaks = ", ".join(f"{p:.2f}" for p in frf.peaks(name, self.quantity.value)) or "none"
