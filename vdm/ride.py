@@ -24,7 +24,7 @@ import scipy.linalg
 import scipy.signal
 import scipy.special
 
-from .frequency import check_speed, frequency_response
+from .frequency import check_speed, excitation_vector, frequency_response
 from .outputs import check_output, check_quantity
 from .parameters import Vehicle
 from .statics import static_deflection
@@ -47,6 +47,7 @@ __all__ = [
     "flat_ride",
     "iri",
     "compare",
+    "measures",
     "sweep",
     "Sweep",
     "scaled",
@@ -119,6 +120,13 @@ def random_response(vehicle: Vehicle, road, speed: float, band: tuple = ISO8608_
         Log-spaced grid points over the band (>= 100).
     """
     speed = check_speed(speed)
+    frequency, input_psd = _road_input(road, speed, band, points)
+    frf = frequency_response(vehicle, frequency, "road", speed=speed)
+    return RandomResponse(frequency, speed, (float(band[0]), float(band[1])), input_psd, frf)
+
+
+def _road_input(road, speed: float, band: tuple, points: int) -> tuple[np.ndarray, np.ndarray]:
+    """Temporal frequencies [Hz] over the wavenumber band, and the front input PSD ``G(f/V) / V`` [m^2/Hz]."""
     if not hasattr(road, "psd"):
         raise TypeError(f"road must have a psd(wavenumber) method (a spectral road), got {type(road).__name__}")
     low, high = band
@@ -127,10 +135,7 @@ def random_response(vehicle: Vehicle, road, speed: float, band: tuple = ISO8608_
     if not isinstance(points, int) or points < 100:
         raise ValueError(f"points must be an integer >= 100, got {points!r}")
     wavenumber = np.geomspace(low, high, points)
-    frequency = wavenumber * speed
-    input_psd = np.asarray(road.psd(wavenumber), dtype=float) / speed
-    frf = frequency_response(vehicle, frequency, "road", speed=speed)
-    return RandomResponse(frequency, speed, (float(low), float(high)), input_psd, frf)
+    return wavenumber * speed, np.asarray(road.psd(wavenumber), dtype=float) / speed
 
 
 # --------------------------------------------------------------------- ISO 2631-1 comfort
@@ -265,6 +270,18 @@ def tensile_tyre_contact(response: TimeResponse, vehicle: Vehicle) -> dict:
         lifted = response.get(f"{side}_tire_force") > load
         result[side] = dict(lifted=lifted, fraction=float(np.mean(lifted)), first_time=float(response.time[lifted][0]) if lifted.any() else None)
     return result
+
+
+def measures(response: RandomResponse, vehicle: Vehicle, travel: float = 0.1) -> tuple[float, float, float]:
+    """The three numbers of a design's point on the trade-off map (as :func:`sweep` computes them).
+
+    Returns ``(a_w at the driver's seat [m/s^2], the larger front/rear RMS tyre
+    load over static load [-], the larger front/rear 3-sigma suspension deflection [m])``.
+    """
+    holding = road_holding(response, vehicle)
+    space = working_space(response, travel)
+    return (weighted_rms(response, vehicle), max(holding["front"]["ratio"], holding["rear"]["ratio"]),
+            max(space["front"]["three_sigma"], space["rear"]["three_sigma"]))
 
 
 def working_space(response: RandomResponse, travel: float) -> dict:
@@ -415,11 +432,9 @@ def sweep(vehicle: Vehicle, road, speed: float, spring_scale, damping_scale, ban
         raise ValueError("spring_scale must be > 0 and damping_scale >= 0, each at least one value")
     front, rear = vehicle.front, vehicle.rear
     l_d, l_t = front.cg_distance, rear.cg_distance
-    wavenumber = np.geomspace(band[0], band[1], points)
-    frequency = wavenumber * speed
+    frequency, input_psd = _road_input(road, speed, band, points)
     omega = 2 * np.pi * frequency
-    input_psd = np.asarray(road.psd(wavenumber), dtype=float) / speed
-    u_front, u_rear = np.ones_like(omega, dtype=complex), np.exp(-1j * omega * vehicle.wheelbase / speed)  # eq. (9)
+    u_front, u_rear = excitation_vector("road", omega, vehicle.wheelbase, speed).T  # eq. (9)
     w2 = omega**2
     k_scale, c_scale = (a[:, :, None] for a in np.meshgrid(springs, dampers, indexing="ij"))  # (n, m, 1)
 

@@ -23,7 +23,7 @@ import numpy as np
 import scipy.linalg
 import scipy.signal
 
-from .frequency import check_speed, coordinate_transfer
+from .frequency import check_speed, coordinate_transfer, excitation_vector
 from .model import matrices
 from .modes import modal_analysis
 from .outputs import OUTPUT_NAMES, QUANTITIES, FORCE_OUTPUTS, OutputMap, check_output, check_quantity, output_map
@@ -108,11 +108,12 @@ class TimeResponse:
         if quantity not in QUANTITIES:
             check_quantity("body", quantity)
         names = [n for n in OUTPUT_NAMES if quantity == "displacement" or n not in FORCE_OUTPUTS]
-        stats = {}
-        for name in names:
-            values = self.get(name, quantity)
-            stats[name] = OutputStatistics(rms=float(np.sqrt(np.mean(values**2))), peak=float(np.max(np.abs(values))))
-        return stats
+        return {name: self.statistics(name, quantity) for name in names}
+
+    def statistics(self, name: str, quantity: str = "displacement") -> OutputStatistics:
+        """RMS and peak of one output (see :meth:`get`)."""
+        values = self.get(name, quantity)
+        return OutputStatistics(rms=float(np.sqrt(np.mean(values**2))), peak=float(np.max(np.abs(values))))
 
 
 def _fastest_frequency(vehicle: Vehicle, road: Road, speed: float) -> float:
@@ -186,7 +187,7 @@ def steady_state_response(vehicle: Vehicle, road: HarmonicRoad, speed: float, du
 
     omega = 2 * np.pi * road.wavenumber * speed
     front = road.amplitude * np.exp(1j * road.phase)
-    inputs = np.column_stack([front, front * np.exp(-1j * omega * vehicle.wheelbase / speed)])  # eq. (9)
+    inputs = front[:, None] * excitation_vector("road", omega, vehicle.wheelbase, speed)  # eq. (9)
     coordinates = np.einsum("kij,kj->ki", coordinate_transfer(vehicle, omega), inputs)
     amplitudes = {}
     for name, base in (("q", coordinates), ("u", inputs)):

@@ -106,19 +106,15 @@ class TimeScreen(ResponseScreen):
 def stats_html(response, outputs, quantity, baseline=None) -> str:
     """RMS and peak of each shown output, in SI units (and the baseline's, if pinned)."""
 
-    def stats(result, name, q):
-        values = result.get(name, q)
-        return float((values**2).mean() ** 0.5), float(abs(values).max())
-
     rows = []
     for name in outputs:
         q = "displacement" if name in FORCE_OUTPUTS else quantity
-        rms, peak = stats(response, name, q)
+        stats = response.statistics(name, q)
         extra = ""
         if baseline is not None:
-            base_rms, base_peak = stats(baseline, name, q)
-            extra = f"<td>{base_rms:.4g}</td><td>{base_peak:.4g}</td>"
-        rows.append(f"<tr><td>{html.escape(OUTPUT_LABELS[name])}</td><td>{rms:.4g}</td><td>{peak:.4g}</td>{extra}<td>{unit(name, q)}</td></tr>")
+            base = baseline.statistics(name, q)
+            extra = f"<td>{base.rms:.4g}</td><td>{base.peak:.4g}</td>"
+        rows.append(f"<tr><td>{html.escape(OUTPUT_LABELS[name])}</td><td>{stats.rms:.4g}</td><td>{stats.peak:.4g}</td>{extra}<td>{unit(name, q)}</td></tr>")
     kind = "steady state" if response.kind == "steady_state" else "transient from rest"
     head = "<th>baseline RMS</th><th>baseline peak</th>" if baseline is not None else ""
     return (

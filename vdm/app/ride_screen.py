@@ -53,14 +53,8 @@ class RideScreen(ResponseScreen):
 
         grid = session.sweep(road_class, self.reference)
 
-        def point(car, result):
-            holding = ride.road_holding(result, car)
-            space = ride.working_space(result, self.travel.si_value())
-            return (ride.weighted_rms(result, car), max(holding["front"]["ratio"], holding["rear"]["ratio"]),
-                    max(space["front"]["three_sigma"], space["rear"]["three_sigma"]))
-
-        current = point(vehicle, response)
-        pinned = point(baseline, baseline_response) if baseline is not None else None
+        current = ride.measures(response, vehicle)
+        pinned = ride.measures(baseline_response, baseline) if baseline is not None else None
         key = None  # the markers move with every change: always a full draw (cheap: 3 traces)
         self.draw(key, [], lambda: trade_off(grid, current=current, baseline=pinned))
         self.grid = grid

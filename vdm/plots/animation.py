@@ -18,7 +18,7 @@ from ..parameters import Vehicle
 from ..roads import Road
 from ..time_response import TimeResponse
 from ..validation import positive
-from .car import BODY_HEIGHT, BODY_OVERHANG, pose, pose_traces, pose_xy
+from .car import BODY_OVERHANG, free_top, pose, pose_traces, pose_xy
 from .theme import apply_theme
 
 #: Most frames an animation may have (keeps the page small: ~6 kB per frame).
@@ -148,7 +148,7 @@ def drive(
     if baseline is not None:  # after the current car's traces: frames address traces by position
         start = (q_baseline[0], u[0], exaggeration) if riding_baseline else ()
         figure.add_traces(pose_traces(pose(baseline, *start), opacity=0.25, name_prefix="baseline "))
-    top = max(vehicle.front.tire_radius + vehicle.front.spring_free_height, vehicle.rear.tire_radius + vehicle.rear.spring_free_height) + BODY_HEIGHT
+    top = free_top(vehicle)
     span = float(np.max(np.abs(response.coordinates["u"]))) * exaggeration
     figure.update_xaxes(range=[window[0], window[-1]], title_text="x from the CG [m] (car drives →)")
     figure.update_yaxes(range=[-0.3 - span, top + 0.3 + span], title_text="z [m]", scaleanchor="x", scaleratio=1)
@@ -212,7 +212,7 @@ def mode(
     if np.isfinite(node) and -l_t - 3 < node < l_d + 3:
         figure.add_vline(x=float(node), line=dict(color="#d62728", width=1, dash="dash"))
         figure.add_annotation(x=float(node), y=1.0, yref="paper", text=f"node {node:+.2f} m", showarrow=False, font=dict(color="#d62728", size=11))
-    top = max(vehicle.front.tire_radius + vehicle.front.spring_free_height, vehicle.rear.tire_radius + vehicle.rear.spring_free_height) + BODY_HEIGHT
+    top = free_top(vehicle)
     reach = scale * (1 + l_d + l_t)
     figure.update_xaxes(range=[-l_t - BODY_OVERHANG - 0.6, l_d + BODY_OVERHANG + 0.6], title_text="x from the CG [m] (front →)")
     figure.update_yaxes(range=[-0.3 - reach / 3, top + 0.2 + reach], title_text="z [m]", scaleanchor="x", scaleratio=1)

@@ -109,6 +109,12 @@ def pose(vehicle: Vehicle, q=(0.0, 0.0, 0.0, 0.0), road=(0.0, 0.0), scale: float
     return Pose(body=(corners_x, corners_z), links=_join(links), masses=_join(blocks), wheels=wheels, cg=(0.0, body_bottom(0.0) + BODY_HEIGHT / 2))
 
 
+def free_top(vehicle: Vehicle) -> float:
+    """Height [m] of the body's top with both suspensions at free length (eq. 14: ``h = r + s``)."""
+    statics = static_deflection(vehicle)
+    return max(statics.front_free_height, statics.rear_free_height) + BODY_HEIGHT
+
+
 def pose_xy(p: Pose) -> list[tuple]:
     """The (x, z) data of :func:`pose_traces`, in its trace order (for animation frames)."""
     return [p.body, p.links, p.wheels, p.masses, ([p.cg[0]], [p.cg[1]])]
