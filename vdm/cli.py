@@ -1,4 +1,7 @@
-"""Command line: ``python -m vdm report`` (Table II) and ``python -m vdm serve`` (the app)."""
+"""Command line: ``python -m vdm report`` (Table II) and ``python -m vdm serve`` (the app).
+
+Every error is one line on stderr and exit status 2; never a traceback.
+"""
 
 from __future__ import annotations
 
@@ -35,22 +38,50 @@ def _report(args) -> int:
 
 
 def _serve(args) -> int:
-    from .serve import serve  # needs the app extras; imported only here
+    try:
+        from .server import OptionError, ServeOptions, serve  # needs the app extras; imported only here
+    except ImportError as error:
+        print(f"vdm serve: the app extras are not installed ({error.name} is missing): pip install 'vdm[app]'", file=sys.stderr)
+        return 2
+    try:
+        options = ServeOptions(port=args.port, host=args.host, pool=args.pool, max_users=args.max_users, cull_idle_seconds=args.cull_idle,
+                               open_browser=args.open, **({"notebook": args.notebook} if args.notebook else {}))
+        return serve(options)
+    except OptionError as error:
+        print(f"vdm serve: {error}", file=sys.stderr)
+        return 2
 
-    return serve(port=args.port, host=args.host, open_browser=args.open)
+
+def _whole_number(text: str) -> int:
+    """argparse type: a whole number, refused with a one-line message otherwise."""
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
+
+
+class _OneLineParser(argparse.ArgumentParser):
+    """argparse, with a usage error printed as one line (no usage block) and exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: {message}\n")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m vdm", description=__doc__)
-    commands = parser.add_subparsers(dest="command", required=True)
+    parser = _OneLineParser(prog="python -m vdm", description=__doc__)
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_OneLineParser)
     report = commands.add_parser("report", help="print the paper's Table II for a vehicle")
     report.add_argument("--preset", default="paper", choices=sorted(presets.PRESETS), help="a built-in vehicle (default: paper)")
     report.add_argument("--vehicle", metavar="FILE.json", help="a saved design (overrides --preset)")
     report.add_argument("--json", action="store_true", help="print JSON instead of the table")
     report.set_defaults(run=_report)
-    serve = commands.add_parser("serve", help="serve the dashboard with Voila")
-    serve.add_argument("--port", type=int, default=8866, help="port (default 8866)")
-    serve.add_argument("--host", default="localhost", help="address to bind (default localhost)")
+    serve = commands.add_parser("serve", help="serve the dashboard with Voila, for one visitor or a class")
+    serve.add_argument("--port", type=_whole_number, default=8866, help="port (default 8866)")
+    serve.add_argument("--host", default="localhost", help="address to bind (default localhost; 0.0.0.0 for a lab network)")
+    serve.add_argument("--pool", type=_whole_number, default=0, metavar="N", help="keep N dashboards ready in preheated kernels (default 0; for a class, the class size, started a few minutes before)")
+    serve.add_argument("--max-users", type=_whole_number, default=None, metavar="N", help="live visitors at most; the next one gets a 'class is full' page (default: from this machine's memory, 200 MB each)")
+    serve.add_argument("--cull-idle", type=_whole_number, default=600, metavar="SECONDS", help="shut down a kernel whose page is closed after this idle time (default 600)")
+    serve.add_argument("--notebook", metavar="PATH", help="serve this notebook or folder instead of the dashboard, with the same configuration (benchmarks)")
     serve.add_argument("--open", action="store_true", help="open a browser")
     serve.set_defaults(run=_serve)
     return parser

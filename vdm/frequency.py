@@ -25,7 +25,6 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-import scipy.signal
 
 from .model import matrices
 from .outputs import OUTPUT_NAMES, check_output, check_quantity, output_map
@@ -167,6 +166,8 @@ class FrequencyResponse:
         a maximum at an end of the frequency grid is not a resonance and is
         left out.
         """
+        import scipy.signal  # deferred: scipy.signal costs 76 MB per kernel and the first screen does not need it
+
         indices, _ = scipy.signal.find_peaks(self.amplitude(name, quantity))
         return self.frequency_hz[indices]
 

@@ -16,10 +16,10 @@ and ``f_d = 0``.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 
 import numpy as np
 import scipy.linalg
-import scipy.optimize
 
 from .model import matrices
 from .parameters import Vehicle
@@ -127,7 +127,7 @@ def _damped_modes(mats, mass_diagonal: np.ndarray) -> list[tuple]:
         taken = [m[0] for m in modes]
         if taken:  # drop the undamped frequencies already matched by oscillatory modes
             distance = np.abs(np.log(np.array(taken)[:, None] / undamped[None, :]))
-            _, used = scipy.optimize.linear_sum_assignment(distance)
+            used = _assignment(distance)
             undamped = np.delete(undamped, used)
         real_roots = -np.abs(eigenvalues[real].real)
         real_vectors = {float(r): v for r, v in zip(real_roots, vectors[:4, real].T)}
@@ -136,6 +136,18 @@ def _damped_modes(mats, mass_diagonal: np.ndarray) -> list[tuple]:
             slow = max(a, b)  # the root nearer zero dominates the motion
             modes.append((omega_n, -(a + b) / (2 * omega_n), complex(slow), _real_shape(real_vectors[slow], mass_diagonal)))
     return modes
+
+
+def _assignment(cost: np.ndarray) -> np.ndarray:
+    """The columns, one per row, that minimise the summed cost (rows <= columns <= 4 here).
+
+    The linear assignment problem solved exactly by trying every injection
+    (at most 4!/0! = 24): what ``scipy.optimize.linear_sum_assignment`` returns,
+    without loading scipy.optimize (about 50 MB per dashboard kernel).
+    """
+    rows, columns = cost.shape
+    best = min(itertools.permutations(range(columns), rows), key=lambda chosen: cost[range(rows), chosen].sum())
+    return np.array(best)
 
 
 def modal_analysis(vehicle: Vehicle) -> ModalAnalysis:
@@ -167,7 +179,7 @@ def modal_analysis(vehicle: Vehicle) -> ModalAnalysis:
     shapes = np.column_stack([m[3] for m in modes])
     energy = mass_diagonal[:, None] * shapes**2
     energy /= energy.sum(axis=0, keepdims=True)
-    coordinate_of_mode = scipy.optimize.linear_sum_assignment(-energy.T)[1]
+    coordinate_of_mode = _assignment(-energy.T)
     labels = tuple(MODE_LABELS[i] for i in coordinate_of_mode)
 
     node = np.full(4, np.nan)

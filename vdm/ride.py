@@ -21,8 +21,6 @@ import math
 
 import numpy as np
 import scipy.linalg
-import scipy.signal
-import scipy.special
 
 from .frequency import check_speed, excitation_vector, frequency_response
 from .outputs import check_output, check_quantity
@@ -198,6 +196,8 @@ def weighted_history(time: np.ndarray, acceleration: np.ndarray, name: str = "Wk
     on the analog filter), so it holds at any sample rate.
     """
     num, den = _weighting_polynomials(name)
+    import scipy.signal  # deferred: scipy.signal costs 76 MB per kernel and the first screen does not need it
+
     _, weighted, _ = scipy.signal.lsim((num, den), np.asarray(acceleration, dtype=float), np.asarray(time, dtype=float))
     return weighted
 
@@ -252,7 +252,7 @@ def road_holding(response: RandomResponse, vehicle: Vehicle) -> dict:
         sigma = response.rms(f"{side}_tire_force")
         result[side] = dict(
             rms_force=sigma, static_load=load, ratio=sigma / load,
-            lift_off_probability=float(0.5 * scipy.special.erfc(load / (sigma * math.sqrt(2)))) if sigma > 0 else 0.0,
+            lift_off_probability=float(0.5 * math.erfc(load / (sigma * math.sqrt(2)))) if sigma > 0 else 0.0,
         )
     return result
 

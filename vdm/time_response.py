@@ -21,7 +21,6 @@ import math
 
 import numpy as np
 import scipy.linalg
-import scipy.signal
 
 from .frequency import check_speed, coordinate_transfer, excitation_vector
 from .model import matrices
@@ -230,6 +229,8 @@ def propagate(transition: np.ndarray, forcing: np.ndarray, initial: np.ndarray) 
     mode, no Python loop over time). Falls back to a plain loop if ``V`` is
     ill-conditioned (a nearly defective, critically damped system).
     """
+    import scipy.signal  # deferred: scipy.signal costs 76 MB per kernel and the first screen does not need it
+
     mu, vectors = np.linalg.eig(transition)
     states = np.empty((forcing.shape[0] + 1, initial.size))
     states[0] = initial

@@ -1,5 +1,6 @@
 """The ipywidgets dashboard (needs the ``app`` extra): ``vdm.app.build().show()``."""
 
+from . import link
 from .dashboard import Dashboard, build
 from .session import Session
 

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import ipywidgets as w
 
+from . import link
 from .motion_screens import AnimationScreen, ModesScreen
 from .ride_screen import RideScreen
 from .response_screens import FrequencyScreen, ResponseScreen, TimeScreen, speed_control
 from .session import Session
-from .track_screen import TrackScreen
+from .track_screen import ROAD_TYPES, TrackScreen, road_from_spec
 from .vehicle_screen import VehicleScreen
-from .widgets import SharedFigure, guarded
+from .widgets import SharedFigure, error_html, guarded
 
 STYLE = """
 <style>
@@ -29,11 +30,12 @@ class Dashboard:
 
     def __init__(self, session: Session | None = None):
         self.session = session or Session()
-        speed = speed_control(self.session)
+        self.speed = speed = speed_control(self.session)
         self.live_figure = live_figure = SharedFigure()  # created once; the two response screens take turns
+        self.track = TrackScreen(self.session)
         self.screens = [
-            VehicleScreen(self.session),
-            TrackScreen(self.session),
+            VehicleScreen(self.session, make_link=self.link_query),
+            self.track,
             TimeScreen(self.session, speed, live_figure),
             FrequencyScreen(self.session, speed, live_figure),
             AnimationScreen(self.session),
@@ -74,6 +76,46 @@ class Dashboard:
         self.session.update(baseline=vehicle)
         self.unpin.disabled = vehicle is None
         self.baseline_note.value = "<small>baseline pinned: drawn faintly (dotted) on every screen</small>" if vehicle is not None else ""
+
+    # ------------------------------------------------------------ links
+    def link_query(self) -> tuple[str, str | None]:
+        """The query string of a link to the current design, road, speed and tab, and why the road is left out (or None)."""
+        road = self.track.spec()
+        if road is None and self.track.built:
+            why = "the uploaded road profile cannot travel in a link: the link opens the default track"
+        else:
+            why = None
+        tab = self.screens[self.tabs.selected_index or 0].title
+        return link.make_query(self.session.vehicle, road, self.speed.value, tab), why
+
+    def open_link(self, query: str) -> bool:
+        """Open the design a link's query string describes (see :mod:`vdm.app.link`).
+
+        Everything is checked before anything is applied: a bad or tampered link
+        shows its message above the tabs and leaves the paper's car on screen.
+        Returns whether the link was applied.
+        """
+        try:
+            target = link.parse_query(query, [s.title for s in self.screens], ROAD_TYPES)
+            road = road_from_spec(target.road) if target.road is not None else None
+        except (ValueError, TypeError) as error:
+            self.message.value = error_html(f"This link cannot be opened: {error}. Showing the paper's car instead.")
+            return False
+        if target.empty:
+            return True
+        changes = {}
+        if target.vehicle is not None:
+            changes["vehicle"] = target.vehicle
+        if road is not None:
+            self.track.show_spec(target.road)
+            changes["road"] = road
+        if target.speed_kmh is not None:
+            self.speed.set(target.speed_kmh, notify=True)
+        self.session.update(**changes)
+        self.screens[0].note_source("the design of the link you opened")
+        if target.tab is not None:
+            self.select(next(s.title for s in self.screens if link.slug(s.title) == target.tab))
+        return True
 
     def select(self, title: str) -> None:
         """Show the tab called ``title``."""

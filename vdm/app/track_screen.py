@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import ride, roads
 from ..plots import profile, psd
-from ..roads import SpectralRoad
+from ..roads import Road, SpectralRoad
 from .screen import Screen
 from .widgets import NumberControl, show_figure
 
@@ -55,6 +55,27 @@ ROAD_TYPES = {
 }
 
 
+def road_from_spec(spec: dict) -> Road:
+    """The road a Track-screen setting describes: ``{"kind": K, parameter: display value, "class": ..., "shape": ...}``.
+
+    Parameters missing from ``spec`` take the screen's defaults; values are in the
+    display units of :data:`ROAD_TYPES` and converted to SI here. Raises
+    ``ValueError``/``TypeError`` from the ``vdm.roads`` constructor for a bad value.
+    """
+    kind = spec["kind"]
+    values = {}
+    for name, _label, _unit, to_si, default, *_range, integer in ROAD_TYPES[kind][1]:
+        value = spec.get(name, default) * to_si
+        values[name] = int(value) if integer and float(value).is_integer() else value
+    if kind == "gillespie":
+        return roads.gillespie(**values)
+    if kind == "iso8608":
+        return roads.iso8608(spec.get("class", "C"), **values)
+    if kind == "bump":
+        return roads.bump(shape=spec.get("shape", "half_sine"), **values)
+    return getattr(roads, kind)(**values)
+
+
 def road_iri(road) -> float | None:
     """IRI [m/km] of the road over ``[0, length]`` sampled every 50 mm; None if shorter than 11.25 m."""
     if road.length < ride.IRI_INITIALISATION + ride.IRI_BASE:
@@ -85,6 +106,8 @@ class TrackScreen(Screen):
         }
         self.uploaded_road = None
         self.parameters = w.VBox()
+        if self.pending_spec is not None:
+            self._show_spec(self.pending_spec)
         self.summary = w.HTML()
         self.profile = w.Output()
         self.spectrum = w.Output()
@@ -101,27 +124,59 @@ class TrackScreen(Screen):
         if kind == "csv":
             rows = [self.upload, self.upload_help]
         self.parameters.children = rows
+        if self._loading:
+            return
         if change is not None and kind != "csv":
             self._apply()
         elif change is not None and self.uploaded_road is not None:
             self.session.update(road=self.uploaded_road)
 
-    def _values(self) -> dict:
-        return {name: control.si_value() for name, control in self.controls[self.kind.value].items()}
+    pending_spec: dict | None = None  # a linked road, shown in the controls when the screen is built
+
+    def spec(self) -> dict | None:
+        """The controls' setting as ``road_from_spec`` reads it; ``None`` for an uploaded profile."""
+        if not self.built:
+            return self.pending_spec
+        kind = self.kind.value
+        if kind == "csv":
+            return None
+        spec = {"kind": kind, **{name: control.value for name, control in self.controls[kind].items()}}
+        if kind == "iso8608":
+            spec["class"] = self.road_class.value
+        if kind == "bump":
+            spec["shape"] = self.shape.value
+        return spec
+
+    def show_spec(self, spec: dict) -> None:
+        """Show a road setting (from a link) in the controls; the road itself is set by the caller."""
+        if self.built:
+            self._show_spec(spec)
+        else:
+            self.pending_spec = spec
+
+    def _show_spec(self, spec: dict) -> None:
+        self._loading = True
+        try:
+            for name, control in self.controls[spec["kind"]].items():
+                if name in spec:
+                    control.set(spec[name])
+            if "class" in spec:
+                self.road_class.value = spec["class"]
+            if "shape" in spec:
+                self.shape.value = spec["shape"]
+            self.kind.value = spec["kind"]
+        finally:
+            self._loading = False
+        self._kind_changed()
+
+    _loading = False
 
     def _apply(self) -> None:
         """Build the road from the controls; a refused value shows its message here."""
-        kind = self.kind.value
-        values = self._values()
+        if self._loading:
+            return
         try:
-            if kind == "gillespie":
-                road = roads.gillespie(**values)
-            elif kind == "iso8608":
-                road = roads.iso8608(self.road_class.value, **values)
-            elif kind == "bump":
-                road = roads.bump(shape=self.shape.value, **values)
-            else:
-                road = getattr(roads, kind)(**values)
+            road = road_from_spec(self.spec())
         except (ValueError, TypeError) as error:
             self.report(str(error))
             return

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import plotly.graph_objects as go
-import scipy.signal
 
 from ..roads import Road, SpectralRoad
 from .theme import apply_theme
@@ -44,6 +43,8 @@ def periodogram_psd(road: Road, spacing: float | None = None) -> tuple[np.ndarra
     """
     spacing = spacing or (road.shortest_feature or road.length / 1000) / 8
     distance = np.arange(0.0, road.length, road.length / round(road.length / spacing))
+    import scipy.signal  # deferred: scipy.signal costs 76 MB per kernel and the first screen does not need it
+
     wavenumber, estimate = scipy.signal.periodogram(road(distance), fs=1.0 / (distance[1] - distance[0]), window="boxcar", detrend=False)
     return wavenumber[1:], estimate[1:]
 

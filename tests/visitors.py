@@ -1,0 +1,175 @@
+"""Simulated visitors of a Voila page, as a browser's first steps are on the wire.
+
+One visitor: GET the page (it is *served* when its HTML carries the widget output,
+*broken* when it comes back without it, *failed* on an HTTP error or time-out), then
+the kernel's websocket: ask for the widget comms and every widget's state (what the
+page's widget manager does), change one value as a student would, and wait for the
+kernel to send a new figure. Only 127.0.0.1/localhost is ever addressed; every loop
+is bounded in count and time.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import re
+import time
+import uuid
+from dataclasses import dataclass, field
+
+import websockets
+from tornado.httpclient import AsyncHTTPClient, HTTPClientError
+
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+PLOTLY = "application/vnd.plotly.v1+json"
+
+
+@dataclass
+class Visit:
+    """What one visitor saw. Times in seconds from the visitor's start."""
+
+    outcome: str = "failed"  # served | broken | failed | full
+    status: int = 0
+    page_seconds: float | None = None
+    state_seconds: float | None = None
+    change_seconds: float | None = None
+    kernel_id: str | None = None
+    widgets: dict = field(default_factory=dict)  # model id -> state
+    error: str = ""
+
+
+def local(url: str) -> str:
+    host = re.match(r"https?://([^/:]+)", url).group(1)
+    if host not in ("localhost", "127.0.0.1"):
+        raise ValueError(f"visitors only go to this machine, not {host}")
+    return url
+
+
+def kernel_id_of(page: str) -> str | None:
+    match = re.search(r'<script id="jupyter-config-data" type="application/json">\s*(\{.*?\})\s*</script>', page, re.S)
+    return json.loads(match.group(1)).get("kernelId") if match else None
+
+
+#: The kernel websocket protocol browsers speak (JupyterLab, Voila's page).
+PROTOCOL = "v1.kernel.websocket.jupyter.org"
+
+
+def _message(channel: str, msg_type: str, content: dict, session: str) -> bytes:
+    """A message in the v1 binary framing: offset count, offsets (8-byte little-endian), channel, header, parent, metadata, content."""
+    header = {"msg_id": uuid.uuid4().hex, "msg_type": msg_type, "session": session, "username": "visitor", "version": "5.3", "date": ""}
+    parts = [channel.encode(), *(json.dumps(part).encode() for part in (header, {}, {}, content))]
+    offsets = [8 * (len(parts) + 2)]
+    for part in parts:
+        offsets.append(offsets[-1] + len(part))
+    return b"".join([len(offsets).to_bytes(8, "little"), *(o.to_bytes(8, "little") for o in offsets), *parts])
+
+
+def _decode(frame) -> dict:
+    if isinstance(frame, str):
+        return json.loads(frame)
+    count = int.from_bytes(frame[:8], "little")
+    offsets = [int.from_bytes(frame[8 * (i + 1): 8 * (i + 2)], "little") for i in range(count)]
+    header, _parent, _metadata, content = (json.loads(frame[offsets[i]:offsets[i + 1]]) for i in range(1, 5))
+    return {"header": header, "content": content, "channel": frame[offsets[0]:offsets[1]].decode()}
+
+
+async def get_page(url: str, timeout: float) -> tuple[int, str]:
+    client = AsyncHTTPClient(force_instance=True, max_clients=1)
+    try:
+        response = await client.fetch(local(url), request_timeout=timeout, connect_timeout=timeout, raise_error=False)
+        return response.code, (response.body or b"").decode(errors="replace")
+    finally:
+        client.close()
+
+
+async def visit(url: str, *, change=None, timeout: float = 600.0, keep_open: float = 0.0) -> Visit:
+    """One visitor of ``url``.
+
+    Parameters
+    ----------
+    change : callable or None
+        ``change(widgets) -> (model_id, {trait: value})``: the value change to make once
+        the state is in; the visit then waits for a comm message carrying a plotly figure.
+    timeout : float
+        Overall limit [s].
+    keep_open : float
+        Seconds to keep the websocket open after the change (a student reading the page).
+    """
+    result = Visit()
+    start = time.perf_counter()
+    try:
+        result.status, page = await get_page(url, timeout)
+    except (HTTPClientError, OSError, asyncio.TimeoutError) as error:
+        result.error = f"page: {error}"
+        return result
+    result.page_seconds = time.perf_counter() - start
+    if result.status == 503:
+        result.outcome = "full"
+        return result
+    result.kernel_id = kernel_id_of(page)
+    if result.status != 200 or WIDGET_VIEW not in page or result.kernel_id is None:
+        result.outcome = "broken" if result.status == 200 else "failed"
+        result.error = f"HTTP {result.status}, widget output {'present' if WIDGET_VIEW in page else 'missing'}"
+        return result
+    try:
+        await asyncio.wait_for(_talk(url, result, change, start, keep_open), timeout - result.page_seconds)
+    except (asyncio.TimeoutError, OSError, websockets.WebSocketException) as error:
+        result.outcome = "broken"
+        result.error = f"websocket: {type(error).__name__} {error}"
+        return result
+    result.outcome = "served"
+    return result
+
+
+async def _talk(url: str, result: Visit, change, start: float, keep_open: float) -> None:
+    base = re.match(r"(https?://[^/]+)", url).group(1).replace("http", "ws", 1)
+    session = uuid.uuid4().hex
+    async with websockets.connect(f"{base}/api/kernels/{result.kernel_id}/channels?session_id={session}", max_size=None, open_timeout=60, subprotocols=[PROTOCOL], ping_interval=None) as socket:
+        await socket.send(_message("shell", "comm_info_request", {"target_name": "jupyter.widget"}, session))
+        comms = None
+        while comms is None:
+            message = _decode(await socket.recv())
+            if message["header"]["msg_type"] == "comm_info_reply":
+                comms = list(message["content"]["comms"])
+        for comm_id in comms:
+            await socket.send(_message("shell", "comm_msg", {"comm_id": comm_id, "data": {"method": "request_state"}}, session))
+        while len(result.widgets) < len(comms):
+            message = _decode(await socket.recv())
+            data = message["content"].get("data", {}) if message["header"]["msg_type"] == "comm_msg" else {}
+            if data.get("method") == "update" and message["content"]["comm_id"] in comms:
+                result.widgets[message["content"]["comm_id"]] = data["state"]
+        result.state_seconds = time.perf_counter() - start
+        if change is None:
+            return
+        model_id, state = change(result.widgets)
+        await socket.send(_message("shell", "comm_msg", {"comm_id": model_id, "data": {"method": "update", "state": state, "buffer_paths": []}}, session))
+        figure_widgets = {comm for comm, state in result.widgets.items() if state.get("_model_name") == "AnyModel" and "_py2js_restyle" in state}
+        while True:
+            message = _decode(await socket.recv())
+            if message["header"]["msg_type"] != "comm_msg" or message["content"].get("data", {}).get("method") != "update":
+                continue
+            state = message["content"]["data"].get("state", {})
+            redrawn_output = any(PLOTLY in output.get("data", {}) for output in state.get("outputs", []))  # a plain figure re-shown
+            redrawn_widget = message["content"]["comm_id"] in figure_widgets and any(key.startswith("_py2js_") for key in state)  # a FigureWidget's data
+            if redrawn_output or redrawn_widget:
+                result.change_seconds = time.perf_counter() - start
+                break
+        if keep_open:
+            await asyncio.sleep(keep_open)
+
+
+def number_field(value: float, model: str = "FloatTextModel"):
+    """A ``change`` for :func:`visit`: the first widget of ``model`` showing ``value`` gets ``value * 1.1``."""
+
+    def change(widgets):
+        for model_id, state in widgets.items():
+            if state.get("_model_name") == model and state.get("value") == value:
+                return model_id, {"value": round(value * 1.1, 6)}
+        raise LookupError(f"no {model} shows {value}")
+
+    return change
+
+
+async def crowd(url: str, count: int, *, change=None, timeout: float = 600.0, keep_open: float = 0.0) -> list[Visit]:
+    """``count`` visitors of ``url`` at the same moment."""
+    return list(await asyncio.gather(*(visit(url, change=change, timeout=timeout, keep_open=keep_open) for _ in range(count))))

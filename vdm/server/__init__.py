@@ -1,0 +1,88 @@
+"""``vdm serve``: the dashboard under Voila, set up for a whole class on one machine.
+
+What the configuration changes from plain ``voila`` and why (measured on a
+2-core machine, README "A whole class on one server"):
+
+- kernels talk to the server over IPC sockets, not TCP: many kernels starting
+  together on random TCP ports collided (``ZMQError: Address already in use``);
+- the executor waits up to 300 s for a kernel and for a cell's output messages:
+  under a burst the 4 s IOPub default ran out and pages came back without the app;
+- a dead kernel is not restarted behind its page (the page's watchdog says so
+  and offers a reload instead);
+- idle kernels whose page is closed are culled; page close shuts its kernel down;
+- read-only: no sources, no tracebacks, no files, offline template;
+- a cap on live visitors and an optional pool of preheated dashboards
+  (:mod:`vdm.server.app`).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from .options import DASHBOARD, OptionError, ServeOptions, check_port_free, default_max_users, machine_memory
+
+__all__ = ["DASHBOARD", "OptionError", "ServeOptions", "TEMPLATE_ROOT", "default_max_users", "serve", "voila_arguments"]
+
+#: Folder holding ``voila/templates/vdm`` (put first on JUPYTER_PATH).
+TEMPLATE_ROOT = Path(__file__).resolve().parent.parent / "app" / "share"
+
+#: Seconds the executor waits for a kernel to start and for a cell's output under load.
+LOAD_TIMEOUT = 300
+
+
+def voila_arguments(options: ServeOptions) -> list[str]:
+    """Voila's command-line configuration for ``options`` (see the module docstring for why)."""
+    arguments = [
+        str(options.notebook),
+        f"--port={options.port}",
+        f"--Voila.ip={options.host}",
+        "--Voila.port_retries=0",  # a port in use is an error, never a silent move to another port
+        f"--Voila.open_browser={options.open_browser}",
+        "--template=vdm",
+        "--VoilaConfiguration.show_tracebacks=False",
+        "--VoilaConfiguration.strip_sources=True",
+        "--VoilaConfiguration.file_allowlist=^$",  # one pattern matching no file: nothing served from disk
+        "--KernelManager.transport=ipc",
+        "--KernelManager.autorestart=False",
+        f"--VoilaExecutor.iopub_timeout={LOAD_TIMEOUT}",
+        f"--VoilaExecutor.startup_timeout={LOAD_TIMEOUT}",
+        f"--MappingKernelManager.cull_idle_timeout={options.cull_idle_seconds}",
+        f"--MappingKernelManager.cull_interval={min(60, options.cull_idle_seconds)}",
+        "--MappingKernelManager.cull_connected=False",
+    ]
+    if options.pool:
+        arguments += ["--preheat_kernel=True", f"--pool_size={options.pool}"]
+    return arguments
+
+
+def kernel_environment(options: ServeOptions) -> None:
+    """Set, in this process (kernels inherit it), the template path and where a pooled kernel asks for its request."""
+    os.environ["JUPYTER_PATH"] = os.pathsep.join([str(TEMPLATE_ROOT), *filter(None, [os.environ.get("JUPYTER_PATH")])])
+    if options.host not in ("", "0.0.0.0", "::", "localhost"):
+        os.environ["VOILA_APP_IP"] = options.host  # voila.utils.wait_for_request connects here (default 127.0.0.1)
+
+
+def serve(options: ServeOptions) -> int:
+    """Serve until SIGTERM or SIGINT, then shut every kernel down; returns the exit status.
+
+    Raises
+    ------
+    OptionError
+        If the port cannot be bound (checked before anything starts).
+    """
+    from .app import ClassroomVoila, say  # Voila is imported only when serving
+
+    check_port_free(options.host, options.port)
+    kernel_environment(options)
+    app = ClassroomVoila()
+    app.max_users, app.pool_size = options.max_users, options.pool
+    memory = machine_memory() / 2**30
+    say(f"serving {options.notebook.name} at http://{options.host}:{options.port}/ — at most {options.max_users} visitors "
+        f"(this machine: {memory:.1f} GiB; about 200 MB each), pool of {options.pool} preheated dashboards; "
+        "status at /vdm/api/status; Ctrl-C or SIGTERM stops it and every kernel")
+    if options.pool:
+        say(f"filling the pool: about 3 s of this machine per dashboard; a line here says when it is full")
+    app.initialize(voila_arguments(options))
+    app.start()
+    return 0

@@ -1,0 +1,246 @@
+"""Voila, configured and extended for a class on one machine.
+
+Voila's standalone app (``voila.app.Voila``) is used as it is, with four
+additions made through its own and jupyter_server's extension points:
+
+- **a cap on live visitors.** Voila builds its kernel-manager class in
+  ``Voila.init_settings`` from ``voila_kernel_manager_factory`` (the class that
+  adds the preheated pool); :class:`ClassroomKernels` is put on top of the
+  class it builds. A visitor's kernel comes either from ``start_kernel`` (a cold
+  start) or from ``get_rendered_notebook`` (the pool): both refuse with
+  :class:`ClassFull` past ``max_users``, before any byte of the page is sent,
+  and :class:`ClassroomPageHandler` (a subclass of Voila's page handler)
+  answers with the "class is full" page (HTTP 503, ``Retry-After``).
+  Voila itself has no such option (voila-dashboards/voila issue 617).
+- **a health and status API** for the page and for admins:
+  ``/vdm/api/status`` (visitors, pool, cap) and ``/vdm/api/kernels/<id>``
+  (is this page's kernel alive), polled by the template's watchdog script.
+- **page-close shutdown that works**: Voila 0.5.13's own shutdown call is sent
+  without an ``_xsrf`` argument and refused (403), so every closed page left
+  its kernel running until culled; the route is served by a subclass that
+  accepts it (the kernel id in the URL is the only secret it needs).
+- **a kernel websocket that a legacy-protocol client cannot freeze** (:class:`KernelSocketHandler`);
+- **a clean stop**: on SIGTERM or SIGINT every kernel, pooled ones included,
+  is shut down at once (``now=True``) before the process exits.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import shutil
+import time
+
+import tornado.web
+from jupyter_core.utils import ensure_async, run_sync
+from jupyter_server.base.handlers import APIHandler
+from voila import app as voila_app
+from voila.request_info_handler import RequestInfoSocketHandler
+from voila.shutdown_kernel_handler import VoilaShutdownKernelHandler
+from voila.tornado.handler import TornadoVoilaHandler
+from voila.tornado.kernel_websocket_handler import VoilaKernelWebsocketHandler
+
+from .pages import class_full_page
+
+
+class ClassFull(Exception):
+    """Raised instead of starting (or handing out) a kernel past the cap."""
+
+
+def say(message: str) -> None:
+    """One line on the server's console, for the teacher who started it."""
+    print(f"vdm: {message}", flush=True)
+
+
+class ClassroomKernels:
+    """Mixin on top of Voila's kernel manager: counts visitors and refuses past the cap.
+
+    ``max_visitors`` is set by :class:`ClassroomVoila` after the manager is made;
+    ``None`` means no cap (it is ``None`` while Voila fills the pool in ``__init__``).
+    """
+
+    max_visitors: int | None = None
+    _starting = 0
+
+    def pooled_kernel_ids(self) -> set[str]:
+        """Kernels started for the preheated pool and not yet handed to a visitor."""
+        ids = set()
+        for pool in getattr(self, "_pools", {}).values():
+            for task in pool:
+                if task.done() and not task.cancelled() and task.exception() is None:
+                    ids.add(task.result()["kernel_id"])
+        return ids
+
+    def visitor_count(self) -> int:
+        """Kernels that belong to a visitor's page, those still starting included."""
+        return len(set(self.list_kernel_ids()) - self.pooled_kernel_ids()) + self._starting
+
+    def _admit(self) -> None:
+        if self.max_visitors is not None and self.visitor_count() >= self.max_visitors:
+            raise ClassFull(self.max_visitors)
+
+    async def start_kernel(self, *args, **kwargs):
+        # Only a visitor's cold start comes here: the pool's own starts call past this
+        # class (VoilaKernelManager._initialize uses super().start_kernel).
+        self._admit()
+        self._starting += 1
+        try:
+            return await ensure_async(super().start_kernel(*args, **kwargs))
+        finally:
+            self._starting -= 1
+
+    async def get_rendered_notebook(self, *args, **kwargs):
+        self._admit()
+        return await super().get_rendered_notebook(*args, **kwargs)
+
+
+class ClassroomPageHandler(TornadoVoilaHandler):
+    """Voila's page handler, answering with the "class is full" page past the cap."""
+
+    @tornado.web.authenticated
+    async def get(self, path=None):
+        try:
+            await super().get(path=path)
+        except ClassFull as full:
+            self.log.warning("class full: %s visitors, page refused", full.args[0])
+            self.clear()
+            self.set_status(503)
+            self.set_header("Retry-After", "60")
+            self.set_header("Cache-Control", "no-store")
+            self.finish(class_full_page(int(full.args[0])))
+
+
+class PageCloseShutdownHandler(VoilaShutdownKernelHandler):
+    """Voila's kernel shutdown on page close, without the ``_xsrf`` check its own client cannot pass."""
+
+    def check_xsrf_cookie(self):
+        return None
+
+
+class KernelSocketHandler(VoilaKernelWebsocketHandler):
+    """Voila's kernel websocket, safe for clients of the legacy (no subprotocol) framing.
+
+    Voila's ``write_message`` reads every binary message as the v1 protocol; a legacy
+    frame's 4-byte big-endian count then reads as an 8-byte little-endian one in the
+    billions and the server's event loop spins in that loop: one such client froze the
+    whole server here. Legacy binary frames go out untouched (``execute_input``, which
+    Voila drops, is never binary).
+    """
+
+    def write_message(self, message, binary=False):
+        if isinstance(message, bytes) and getattr(self, "selected_subprotocol", None) != "v1.kernel.websocket.jupyter.org":
+            return super(VoilaKernelWebsocketHandler, self).write_message(message, binary)
+        return super().write_message(message, binary)
+
+
+class ReadyPoolSocket(RequestInfoSocketHandler):
+    """Voila's request-info socket: a pooled kernel opens it when its dashboard is built and waits."""
+
+    def open(self, kernel_id: str) -> None:
+        super().open(kernel_id)
+        self.settings["vdm_classroom"].pooled_dashboard_ready()
+
+
+class StatusHandler(APIHandler):
+    """``GET /vdm/api/status``: visitors, cap and pool, as JSON (a health URL for admins)."""
+
+    def check_xsrf_cookie(self):
+        return None
+
+    @tornado.web.authenticated
+    def get(self):
+        self.set_header("Cache-Control", "no-store")
+        self.finish(json.dumps(self.settings["vdm_classroom"].status()))
+
+
+class KernelHealthHandler(APIHandler):
+    """``GET /vdm/api/kernels/<id>``: 200 ``{"alive": true}`` while the page's kernel runs, else 404/410.
+
+    A dead kernel (killed, out of memory) is shut down here so its slot is freed.
+    """
+
+    @tornado.web.authenticated
+    async def get(self, kernel_id):
+        self.set_header("Cache-Control", "no-store")
+        manager = self.kernel_manager
+        if kernel_id not in manager:
+            raise tornado.web.HTTPError(404, "no such kernel (shut down or culled)")
+        kernel = manager.get_kernel(kernel_id)
+        if not await ensure_async(kernel.is_alive()):
+            self.log.warning("kernel %s died; shutting it down", kernel_id)
+            await ensure_async(manager.shutdown_kernel(kernel_id, now=True))
+            self.set_status(410)
+            self.finish(json.dumps({"alive": False}))
+            return
+        self.finish(json.dumps({"alive": True}))
+
+
+def _with_classroom_kernels(factory):
+    def classroom_factory(*args, **kwargs):
+        base = factory(*args, **kwargs)
+        return type(f"Classroom{base.__name__}", (ClassroomKernels, base), {})
+
+    return classroom_factory
+
+
+class ClassroomVoila(voila_app.Voila):
+    """Voila's app with the cap, the status API, working page-close shutdown and a clean stop."""
+
+    name = "vdm-voila"
+    max_users = 0  # set by vdm.server.serve before start
+    pool_size = 0
+    _announced_full = False
+    _started_at = 0.0
+
+    def init_settings(self):
+        self._started_at = time.monotonic()
+        original = voila_app.voila_kernel_manager_factory
+        voila_app.voila_kernel_manager_factory = _with_classroom_kernels(original)
+        try:
+            settings = super().init_settings()
+        finally:
+            voila_app.voila_kernel_manager_factory = original
+        self.kernel_manager.max_visitors = self.max_users
+        settings["vdm_classroom"] = self
+        return settings
+
+    def init_handlers(self):
+        replacements = {TornadoVoilaHandler: ClassroomPageHandler, VoilaShutdownKernelHandler: PageCloseShutdownHandler, RequestInfoSocketHandler: ReadyPoolSocket,
+                        VoilaKernelWebsocketHandler: KernelSocketHandler}
+        handlers = [(route, replacements.get(handler, handler), *rest) for route, handler, *rest in super().init_handlers()]
+        ours = [
+            (voila_app.url_path_join(self.server_url, r"/vdm/api/status"), StatusHandler),
+            (voila_app.url_path_join(self.server_url, r"/vdm/api/kernels/%s" % voila_app._kernel_id_regex), KernelHealthHandler),
+        ]
+        return ours + handlers  # before Voila's catch-all page route
+
+    # ------------------------------------------------------------------ status
+    def pooled_ready(self) -> int:
+        """Pooled dashboards built and waiting for a visitor."""
+        waiting = set(RequestInfoSocketHandler._waiters)
+        return len(waiting & self.kernel_manager.pooled_kernel_ids())
+
+    def status(self) -> dict:
+        manager = self.kernel_manager
+        return {
+            "visitors": manager.visitor_count(),
+            "max_users": self.max_users,
+            "pool": {"size": self.pool_size, "ready": self.pooled_ready()},
+            "kernels": len(manager.list_kernel_ids()),
+        }
+
+    def pooled_dashboard_ready(self) -> None:
+        ready = self.pooled_ready()
+        if ready >= self.pool_size > 0:
+            say(f"pool full: {ready} dashboards ready for visitors ({time.monotonic() - self._started_at:.1f} s after start)")
+
+    # ------------------------------------------------------------------ stop
+    def _handle_signal_stop(self, sig, frame):
+        say("stopping: shutting down every kernel")
+        super()._handle_signal_stop(sig, frame)
+
+    def stop(self):
+        count = len(self.kernel_manager.list_kernel_ids())
+        run_sync(self.kernel_manager.shutdown_all)(now=True)
+        shutil.rmtree(self.connection_dir, ignore_errors=True)
+        say(f"stopped; {count} kernel(s) shut down")
