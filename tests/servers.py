@@ -53,14 +53,35 @@ def running(command: list[str], port: int, env: dict | None = None, log: Path | 
             log_file.close()
 
 
-@contextlib.contextmanager
-def voila(notebook: Path | None = None, port: int | None = None, log: Path | None = None):
-    """Voila with the project's own configuration (:func:`vdm.serve.voila_command`)."""
-    from vdm.serve import NOTEBOOK, voila_command, voila_environment
+def serve_command(port: int, *options: str) -> list[str]:
+    """``python -m vdm serve`` on ``port``, exactly as a teacher starts it, with extra ``options``."""
+    return [sys.executable, "-m", "vdm", "serve", "--port", str(port), *options]
 
+
+@contextlib.contextmanager
+def voila(notebook: Path | None = None, port: int | None = None, log: Path | None = None, options: tuple[str, ...] = ()):
+    """The app served by ``python -m vdm serve`` (the project's own configuration); yields its URL.
+
+    ``notebook``: another notebook or folder served with the same configuration.
+    """
     port = port or free_port()
-    with running(voila_command(port, "localhost", notebook or NOTEBOOK), port, voila_environment(), log):
+    extra = (*options, *(("--notebook", str(notebook)) if notebook else ()))
+    with running(serve_command(port, *extra), port, log=log):
         yield f"http://localhost:{port}/"
+
+
+def wait_for_pool(url: str, size: int, timeout: float = 180.0) -> None:
+    """Wait until ``size`` preheated dashboards are ready (``/vdm/api/status``)."""
+    import json
+    import urllib.request
+
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        with urllib.request.urlopen(url + "vdm/api/status", timeout=10) as response:
+            if json.loads(response.read())["pool"]["ready"] >= size:
+                return
+        time.sleep(0.5)
+    raise TimeoutError(f"the pool of {size} was not ready after {timeout} s")
 
 
 def launch_chromium(playwright):

@@ -36,6 +36,7 @@ class Visit:
     kernel_id: str | None = None
     widgets: dict = field(default_factory=dict)  # model id -> state
     error: str = ""
+    page: str = ""  # the HTML of a broken page, kept for diagnosis
 
 
 def local(url: str) -> str:
@@ -109,6 +110,7 @@ async def visit(url: str, *, change=None, timeout: float = 600.0, keep_open: flo
     result.kernel_id = kernel_id_of(page)
     if result.status != 200 or WIDGET_VIEW not in page or result.kernel_id is None:
         result.outcome = "broken" if result.status == 200 else "failed"
+        result.page = page
         result.error = f"HTTP {result.status}, widget output {'present' if WIDGET_VIEW in page else 'missing'}"
         return result
     try:

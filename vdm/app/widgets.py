@@ -10,6 +10,7 @@ import math
 from typing import Callable
 
 import ipywidgets as w
+from ipywidgets import widget_string  # HTMLStyle, DescriptionStyle are not exported at the top level
 import numpy as np
 import plotly.graph_objects as go
 import plotly.utils
@@ -50,6 +51,29 @@ def guarded(report: Callable[[str], None]):
     return decorate
 
 
+_SHARED: dict = {}
+
+
+def shared(key: str, make: Callable[[], w.Widget]) -> w.Widget:
+    """One widget (a Layout or a Style nobody changes) shared by every control that asks for ``key``.
+
+    Every widget has its own Layout and Style model unless given one; the page's
+    widget manager asks the kernel for the state of each model, so a dashboard of
+    456 models took 40 s to come alive with 30 visitors starting at once. A
+    control's fixed layouts and styles are shared instead (ipywidgets allows one
+    Layout or Style for many widgets). Made on first use, per kernel, and made
+    again if it was closed.
+    """
+    widget = _SHARED.get(key)
+    if widget is None or widget.comm is None:
+        widget = _SHARED[key] = make()
+    return widget
+
+
+def _fixed_layout(**spec) -> w.Layout:
+    return shared("layout " + repr(sorted(spec.items())), lambda: w.Layout(**spec))
+
+
 class NumberControl:
     """A slider with a typed value beside it, a unit, and an error message slot.
 
@@ -75,12 +99,14 @@ class NumberControl:
 
     def __init__(self, label: str, unit: str, value: float, minimum: float, maximum: float, step: float, *, to_si: float = 1.0, apply: Callable[[float], None] | None = None, integer: bool = False, tooltip: str = ""):
         self.to_si, self.integer, self._apply, self._busy = to_si, integer, apply, False
-        self.slider = w.FloatSlider(value=value, min=min(minimum, value), max=max(maximum, value), step=step, readout=False, continuous_update=False, layout=w.Layout(width="170px"))
-        self.text = w.FloatText(value=value, step=step, layout=w.Layout(width="95px"))
-        self.label = w.HTML(f'<span title="{html.escape(tooltip)}">{label}</span>', layout=w.Layout(width=LABEL_WIDTH))
-        self.unit = w.HTML(unit, layout=w.Layout(width="90px"))
-        self.error = w.HTML("", layout=w.Layout(width="auto"))
-        self.box = w.HBox([self.label, self.slider, self.text, self.unit, self.error], layout=w.Layout(align_items="center"))
+        html_style = shared("HTMLStyle", widget_string.HTMLStyle)
+        self.slider = w.FloatSlider(value=value, min=min(minimum, value), max=max(maximum, value), step=step, readout=False, continuous_update=False,
+                                    layout=_fixed_layout(width="170px"), style=shared("SliderStyle", w.SliderStyle))
+        self.text = w.FloatText(value=value, step=step, layout=_fixed_layout(width="95px"), style=shared("DescriptionStyle", widget_string.DescriptionStyle))
+        self.label = w.HTML(f'<span title="{html.escape(tooltip)}">{label}</span>', layout=_fixed_layout(width=LABEL_WIDTH), style=html_style)
+        self.unit = w.HTML(unit, layout=_fixed_layout(width="90px"), style=html_style)
+        self.error = w.HTML("", layout=_fixed_layout(width="auto"), style=html_style)
+        self.box = w.HBox([self.label, self.slider, self.text, self.unit, self.error], layout=_fixed_layout(align_items="center"))
         self.slider.observe(self._from_slider, names="value")
         self.text.observe(self._from_text, names="value")
 

@@ -1,0 +1,67 @@
+"""``vdm serve`` in a real browser (Debian's Chromium; fails, never skips, without it):
+a link made with "Link to this design" opens that design, and a page whose kernel dies
+says so and offers a reload instead of freezing."""
+
+from __future__ import annotations
+
+import pytest
+
+from servers import launch_chromium, voila
+from test_serve import kill_kernel
+
+import playwright.sync_api as playwright_api  # noqa: E402 - a missing test extra must fail, not skip
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    with voila(log=tmp_path_factory.mktemp("serve") / "voila.log") as url:
+        yield url
+
+
+@pytest.fixture(scope="module")
+def browser():
+    with playwright_api.sync_playwright() as p:
+        browser = launch_chromium(p)
+        yield browser
+        browser.close()
+
+
+def open_dashboard(browser, url):
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    page.goto(url, wait_until="commit", timeout=180_000)
+    page.wait_for_selector(".js-plotly-plot", timeout=180_000)
+    return page
+
+
+def test_link_to_this_design_opens_the_same_design_speed_and_tab(server, browser):
+    page = open_dashboard(browser, server)
+    mass = page.locator(".widget-text:visible input").first
+    mass.fill("1234")
+    mass.press("Enter")
+    page.wait_for_timeout(1500)
+    page.get_by_role("button", name="Link to this design").click()
+    field = page.locator("input[type=text]:visible").last
+    page.wait_for_function("(el) => el.value.includes('design=')", arg=field.element_handle(), timeout=30_000)
+    address = field.input_value()
+    assert address.startswith(server) and "tab=vehicle" in address
+    page.close()
+
+    opened = open_dashboard(browser, address)
+    opened.wait_for_function("() => [...document.querySelectorAll('.widget-text input')].some(i => i.value === '1234')", timeout=60_000)
+    assert "the design of the link you opened" in opened.inner_text("body")
+    assert opened.locator(".lm-TabBar-tab.lm-mod-current").inner_text().strip() == "Vehicle"
+    opened.close()
+
+
+def test_a_page_whose_kernel_dies_says_so_and_offers_a_reload(server, browser):
+    page = open_dashboard(browser, server)
+    kernel = page.evaluate("() => JSON.parse(document.getElementById('jupyter-config-data').textContent).kernelId")
+    kill_kernel(kernel)
+    page.wait_for_selector("#vdm-stopped", timeout=30_000)
+    text = page.inner_text("#vdm-stopped")
+    assert "This dashboard has stopped" in text and "died" in text
+    with page.expect_navigation(timeout=60_000):
+        page.get_by_role("button", name="Reload").click()
+    page.wait_for_selector(".js-plotly-plot", timeout=180_000)
+    assert page.locator("#vdm-stopped").count() == 0
+    page.close()
