@@ -12,8 +12,14 @@ served / broken / failed / full, time to page p50 / p95 / max, time to the first
 change (page + state + change) p50 / max, kernel RSS and USS (mean), total RSS (server +
 kernels), and the ratio of the last visitor's time to page to the control's.
 
+With ``--pool P --browsers K`` it measures a preheated class instead: the pool filled
+(time, memory per pooled kernel), a burst of N with K of them real Chromium pages (time
+to the first figure drawn with its controls, then to a typed value answered) and the
+rest over the wire, at once a second burst, then the time to refill the pool.
+
 Only 127.0.0.1 is addressed. Run: ``.venv/bin/python benchmarks/class_load.py
-[--counts 1 10 30 60] [--pool N] [--pages control vdm]`` (N = 60 takes about 3 minutes a page).
+[--counts 1 10 30 60] [--pool N] [--pages control vdm]`` (N = 60 takes about 3 minutes a page),
+or ``... --counts 60 --pool 60 --browsers 6``.
 """
 
 from __future__ import annotations
@@ -53,7 +59,7 @@ def percentile(values, fraction):
 
 
 def status(port: int) -> dict:
-    with urllib.request.urlopen(f"http://127.0.0.1:{port}/vdm/api/status", timeout=10) as response:
+    with urllib.request.urlopen(f"http://127.0.0.1:{port}/vdm/api/status", timeout=120) as response:
         return json.loads(response.read())
 
 
@@ -105,13 +111,87 @@ def run_one(page: str, count: int, pool: int, log_dir: Path) -> dict:
             "total rss": total, "stop": stop_seconds, "errors": errors}
 
 
+def summary(visits) -> dict:
+    pages = [v.page_seconds for v in visits if v.outcome == "served"]
+    changes = [v.change_seconds for v in visits if v.change_seconds is not None]
+    return {**{name: sum(v.outcome == name for v in visits) for name in ("served", "broken", "failed", "full")},
+            "page p50": statistics.median(pages) if pages else float("nan"), "page max": max(pages, default=float("nan")),
+            "change p50": statistics.median(changes) if changes else float("nan"), "change max": max(changes, default=float("nan")),
+            "errors": sorted({v.error for v in visits if v.error})[:3]}
+
+
+async def pooled_burst(url: str, count: int, browsers: int, change) -> tuple[list, list]:
+    """``count`` visitors at once: ``browsers`` real Chromium pages, the rest over HTTP + websocket; all close their page at the end."""
+    from playwright.async_api import async_playwright
+
+    from servers import CHROMIUM, CHROMIUM_ARGS
+
+    async with async_playwright() as p:
+        browser = await p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        try:
+            tasks = [visitors.browser_visit(browser, url) for _ in range(browsers)]
+            tasks += [visitors.visit(url, change=change, timeout=900, keep_open=2.0, close=True) for _ in range(count - browsers)]
+            results = await asyncio.gather(*tasks)
+        finally:
+            await browser.close()
+    return list(results[:browsers]), list(results[browsers:])
+
+
+def wait_pool_full(port: int, size: int, limit: float) -> float:
+    start = time.monotonic()
+    while status(port)["pool"]["ready"] < size and time.monotonic() - start < limit:
+        time.sleep(1)
+    return time.monotonic() - start
+
+
+def run_pooled(count: int, pool: int, browsers: int, log_dir: Path) -> None:
+    """A preheated class: fill the pool, a burst of ``count`` (``browsers`` of them in Chromium), at once a second burst, then the refill."""
+    notebook, (model, value) = PAGES["vdm"]
+    port = free_port()
+    command = [sys.executable, "-m", "vdm", "serve", "--port", str(port), "--host", "127.0.0.1", "--pool", str(pool), "--notebook", str(notebook)]
+    log = open(log_dir / f"pooled-{count}.log", "w")
+    server = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    change = visitors.number_field(value, model)
+    try:
+        wait_for_port(port, server)
+        fill = wait_pool_full(port, pool, 30 * pool)
+        rss, uss, total = kernel_memory(psutil.Process(server.pid))
+        print(f"pool of {pool} filled in {fill:.0f} s ({pool / fill:.2f} dashboards/s); pooled kernel RSS {statistics.mean(rss):.0f} MB, USS {statistics.mean(uss):.0f} MB; total RSS {total:.0f} MB", flush=True)
+        url = f"http://127.0.0.1:{port}/"
+        seen_in_browser, seen_on_wire = asyncio.run(pooled_burst(url, count, browsers, change))
+        in_browser = summary(seen_in_browser)
+        print(f"burst 1 of {count} on a full pool: {browsers} Chromium pages: first figure with controls p50 {in_browser['page p50']:.2f} s, max {in_browser['page max']:.2f} s; "
+              f"typed value answered p50 {in_browser['change p50']:.2f} s, max {in_browser['change max']:.2f} s; {in_browser['served']} served {in_browser['errors']}", flush=True)
+        wire = summary(seen_on_wire)
+        print(f"   {count - browsers} over HTTP + websocket: page p50 {wire['page p50']:.2f} s, max {wire['page max']:.2f} s; change answered p50 {wire['change p50']:.2f} s, "
+              f"max {wire['change max']:.2f} s; served/broken/failed/full {wire['served']}/{wire['broken']}/{wire['failed']}/{wire['full']} {wire['errors']}", flush=True)
+        ready_after = status(port)["pool"]["ready"]
+        second = summary(asyncio.run(visitors.crowd(url, count, change=change, timeout=900, keep_open=2.0, close=True)))
+        print(f"burst 2 of {count} right after (pool had {ready_after} ready): page p50 {second['page p50']:.2f} s, max {second['page max']:.2f} s; change answered max "
+              f"{second['change max']:.2f} s; served/broken/failed/full {second['served']}/{second['broken']}/{second['failed']}/{second['full']} {second['errors']}", flush=True)
+        refill = wait_pool_full(port, pool, 30 * pool)
+        print(f"pool refilled to {status(port)['pool']['ready']} of {pool} in {refill:.0f} s after burst 2 ({pool / refill:.2f} dashboards/s)", flush=True)
+    finally:
+        os.killpg(server.pid, signal.SIGTERM)
+        try:
+            server.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            os.killpg(server.pid, signal.SIGKILL)
+        log.close()
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--counts", type=int, nargs="+", default=[1, 10, 30, 60])
     parser.add_argument("--pool", type=int, default=0, help="preheated dashboards (vdm serve --pool); filled before the burst")
     parser.add_argument("--pages", nargs="+", default=["control", "vdm"], choices=list(PAGES))
+    parser.add_argument("--browsers", type=int, default=0, help="with --pool: a preheated burst instead, this many visitors in real Chromium pages")
     args = parser.parse_args(argv)
     log_dir = Path(tempfile.mkdtemp(prefix="vdm-class-load-"))
+    if args.pool and args.browsers:
+        for count in args.counts:
+            run_pooled(count, args.pool, args.browsers, log_dir)
+        return 0
     rows = []
     for count in args.counts:
         for page in args.pages:

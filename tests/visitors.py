@@ -83,7 +83,16 @@ async def get_page(url: str, timeout: float) -> tuple[int, str]:
         client.close()
 
 
-async def visit(url: str, *, change=None, timeout: float = 600.0, keep_open: float = 0.0) -> Visit:
+async def close_page(url: str, kernel_id: str) -> None:
+    """What the page does when its tab is closed: ask Voila to shut its kernel down."""
+    client = AsyncHTTPClient(force_instance=True, max_clients=1)
+    try:
+        await client.fetch(local(url.rstrip("/") + f"/voila/api/shutdown/{kernel_id}"), method="POST", body=b"", raise_error=False, request_timeout=60)
+    finally:
+        client.close()
+
+
+async def visit(url: str, *, change=None, timeout: float = 600.0, keep_open: float = 0.0, close: bool = False) -> Visit:
     """One visitor of ``url``.
 
     Parameters
@@ -95,6 +104,8 @@ async def visit(url: str, *, change=None, timeout: float = 600.0, keep_open: flo
         Overall limit [s].
     keep_open : float
         Seconds to keep the websocket open after the change (a student reading the page).
+    close : bool
+        Close the page at the end (its kernel is shut down, as when a tab closes).
     """
     result = Visit()
     start = time.perf_counter()
@@ -120,6 +131,8 @@ async def visit(url: str, *, change=None, timeout: float = 600.0, keep_open: flo
         result.error = f"websocket: {type(error).__name__} {error}"
         return result
     result.outcome = "served"
+    if close:
+        await close_page(url, result.kernel_id)
     return result
 
 
@@ -172,6 +185,34 @@ def number_field(value: float, model: str = "FloatTextModel"):
     return change
 
 
-async def crowd(url: str, count: int, *, change=None, timeout: float = 600.0, keep_open: float = 0.0) -> list[Visit]:
+async def crowd(url: str, count: int, *, change=None, timeout: float = 600.0, keep_open: float = 0.0, close: bool = False) -> list[Visit]:
     """``count`` visitors of ``url`` at the same moment."""
-    return list(await asyncio.gather(*(visit(url, change=change, timeout=timeout, keep_open=keep_open) for _ in range(count))))
+    return list(await asyncio.gather(*(visit(url, change=change, timeout=timeout, keep_open=keep_open, close=close) for _ in range(count))))
+
+
+DASHBOARD_READY = "() => document.querySelector('.js-plotly-plot .main-svg') !== null && document.querySelector('.widget-text input') !== null"
+TABLE_TEXT = "() => (document.querySelector('.vdm-table-ii') || {}).innerText || ''"
+
+
+async def browser_visit(browser, url: str, timeout: float = 600.0) -> Visit:
+    """A real page (Playwright, async API): seconds to the first figure drawn with controls in it
+    (``page_seconds``), then to a typed mass answered by a new Table II (``change_seconds``)."""
+    result = Visit()
+    start = time.perf_counter()
+    page = await browser.new_page(viewport={"width": 1366, "height": 768})
+    try:
+        await page.goto(local(url), wait_until="commit", timeout=timeout * 1000)
+        await page.wait_for_function(DASHBOARD_READY, timeout=timeout * 1000, polling=50)
+        result.page_seconds = time.perf_counter() - start
+        before = await page.evaluate(TABLE_TEXT)
+        mass = page.locator(".widget-text input").first
+        await mass.fill("1650")
+        await mass.press("Enter")
+        await page.wait_for_function(f"() => ({TABLE_TEXT})() !== {json.dumps(before)}", timeout=timeout * 1000, polling=50)
+        result.change_seconds = time.perf_counter() - start
+        result.outcome = "served"
+    except Exception as error:  # noqa: BLE001 - a measurement records what went wrong
+        result.outcome, result.error = "broken", f"browser: {type(error).__name__}: {str(error)[:200]}"
+    finally:
+        await page.close()
+    return result

@@ -62,9 +62,40 @@ class ClassroomKernels:
     max_visitors: int | None = None
     _starting = 0
 
+    #: Pooled dashboards built at once. Voila starts the whole pool together; 60 kernels
+    #: executing at once kept this 2-core server from answering any request for over 10 s
+    #: (and took as long as a cold burst). Two at a time keep it responsive.
+    warming_at_once = 2
+    _warming: asyncio.Semaphore | None = None
+
+    async def _initialize(self, notebook_path, kernel_id=None, **kwargs):
+        # Voila's unit of pool work (start a kernel, start rendering the notebook); a
+        # restart (kernel_id given) is not pool filling and goes straight through.
+        if kernel_id is not None:
+            return await super()._initialize(notebook_path, kernel_id, **kwargs)
+        if self._warming is None:
+            self._warming = asyncio.Semaphore(self.warming_at_once)
+        async with self._warming:
+            pooled = await super()._initialize(notebook_path, kernel_id, **kwargs)
+            self._warming_kernels().add(pooled["kernel_id"])
+            try:
+                deadline = time.monotonic() + 300
+                while (pooled["kernel_id"] not in RequestInfoSocketHandler._waiters and not pooled["task"].done()
+                       and time.monotonic() < deadline):  # until its dashboard is built and waits for a visitor
+                    await asyncio.sleep(0.2)
+            finally:
+                self._warming_kernels().discard(pooled["kernel_id"])  # from here on its pool task is done: counted there
+        return pooled
+
+    def _warming_kernels(self) -> set[str]:
+        """Kernels started for the pool whose dashboard is still being built (made per manager on first use)."""
+        if "_warming_ids" not in vars(self):
+            self._warming_ids: set[str] = set()
+        return self._warming_ids
+
     def pooled_kernel_ids(self) -> set[str]:
         """Kernels started for the preheated pool and not yet handed to a visitor."""
-        ids = set()
+        ids = set(self._warming_kernels())  # started for the pool, dashboard still being built
         for pool in getattr(self, "_pools", {}).values():
             for task in pool:
                 if task.done() and not task.cancelled() and task.exception() is None:
