@@ -90,10 +90,11 @@ def test_a_port_in_use_is_one_line_and_nothing_starts():
 
 
 def test_the_default_cap_comes_from_memory():
-    from vdm.server.options import MEMORY_PER_VISITOR, MEMORY_RESERVE, default_max_users
+    from vdm.server.options import MEMORY_PER_POOLED, MEMORY_PER_VISITOR, MEMORY_RESERVE, default_max_users
 
     assert default_max_users(memory=MEMORY_RESERVE + 10 * MEMORY_PER_VISITOR) == 10
-    assert default_max_users(pool=4, memory=MEMORY_RESERVE + 10 * MEMORY_PER_VISITOR) == 6
+    assert default_max_users(pool=4, memory=MEMORY_RESERVE + 4 * MEMORY_PER_POOLED + 10 * MEMORY_PER_VISITOR) == 10
+    assert default_max_users(pool=4, memory=MEMORY_RESERVE + 10 * MEMORY_PER_VISITOR) == 7
     assert default_max_users(memory=MEMORY_RESERVE) == 1  # never 0
 
 

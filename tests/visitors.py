@@ -23,6 +23,9 @@ from tornado.httpclient import AsyncHTTPClient, HTTPClientError
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 PLOTLY = "application/vnd.plotly.v1+json"
 
+#: How long ipywidgets 8's page waits for the one-message widget state before asking widget by widget [s].
+CONTROL_TIMEOUT = 4.0
+
 
 @dataclass
 class Visit:
@@ -37,6 +40,7 @@ class Visit:
     widgets: dict = field(default_factory=dict)  # model id -> state
     error: str = ""
     page: str = ""  # the HTML of a broken page, kept for diagnosis
+    via_control: bool = True  # the state came in one answer (False: the kernel was too slow, one by one)
 
 
 def local(url: str) -> str:
@@ -55,10 +59,10 @@ def kernel_id_of(page: str) -> str | None:
 PROTOCOL = "v1.kernel.websocket.jupyter.org"
 
 
-def _message(channel: str, msg_type: str, content: dict, session: str) -> bytes:
+def _message(channel: str, msg_type: str, content: dict, session: str, metadata: dict | None = None) -> bytes:
     """A message in the v1 binary framing: offset count, offsets (8-byte little-endian), channel, header, parent, metadata, content."""
     header = {"msg_id": uuid.uuid4().hex, "msg_type": msg_type, "session": session, "username": "visitor", "version": "5.3", "date": ""}
-    parts = [channel.encode(), *(json.dumps(part).encode() for part in (header, {}, {}, content))]
+    parts = [channel.encode(), *(json.dumps(part).encode() for part in (header, {}, metadata or {}, content))]
     offsets = [8 * (len(parts) + 2)]
     for part in parts:
         offsets.append(offsets[-1] + len(part))
@@ -140,37 +144,71 @@ async def _talk(url: str, result: Visit, change, start: float, keep_open: float)
     base = re.match(r"(https?://[^/]+)", url).group(1).replace("http", "ws", 1)
     session = uuid.uuid4().hex
     async with websockets.connect(f"{base}/api/kernels/{result.kernel_id}/channels?session_id={session}", max_size=None, open_timeout=60, subprotocols=[PROTOCOL], ping_interval=None) as socket:
-        await socket.send(_message("shell", "comm_info_request", {"target_name": "jupyter.widget"}, session))
-        comms = None
-        while comms is None:
-            message = _decode(await socket.recv())
-            if message["header"]["msg_type"] == "comm_info_reply":
-                comms = list(message["content"]["comms"])
-        for comm_id in comms:
-            await socket.send(_message("shell", "comm_msg", {"comm_id": comm_id, "data": {"method": "request_state"}}, session))
-        while len(result.widgets) < len(comms):
-            message = _decode(await socket.recv())
-            data = message["content"].get("data", {}) if message["header"]["msg_type"] == "comm_msg" else {}
-            if data.get("method") == "update" and message["content"]["comm_id"] in comms:
-                result.widgets[message["content"]["comm_id"]] = data["state"]
+        states = await _states_at_once(socket, session)
+        if states is not None:
+            result.widgets = states
+        else:
+            result.via_control = False
+            await _states_one_by_one(socket, session, result)
         result.state_seconds = time.perf_counter() - start
         if change is None:
             return
-        model_id, state = change(result.widgets)
-        await socket.send(_message("shell", "comm_msg", {"comm_id": model_id, "data": {"method": "update", "state": state, "buffer_paths": []}}, session))
-        figure_widgets = {comm for comm, state in result.widgets.items() if state.get("_model_name") == "AnyModel" and "_py2js_restyle" in state}
-        while True:
-            message = _decode(await socket.recv())
-            if message["header"]["msg_type"] != "comm_msg" or message["content"].get("data", {}).get("method") != "update":
-                continue
-            state = message["content"]["data"].get("state", {})
-            redrawn_output = any(PLOTLY in output.get("data", {}) for output in state.get("outputs", []))  # a plain figure re-shown
-            redrawn_widget = message["content"]["comm_id"] in figure_widgets and any(key.startswith("_py2js_") for key in state)  # a FigureWidget's data
-            if redrawn_output or redrawn_widget:
-                result.change_seconds = time.perf_counter() - start
-                break
+        await _change(socket, session, result, change, start)
         if keep_open:
             await asyncio.sleep(keep_open)
+
+
+async def _states_at_once(socket, session: str) -> dict | None:
+    """What ipywidgets 8's page does first: a ``jupyter.widget.control`` comm and one
+    ``request_states``; ``None`` if no answer within 4 s (the page then falls back too)."""
+    comm = uuid.uuid4().hex
+    await socket.send(_message("shell", "comm_open", {"comm_id": comm, "target_name": "jupyter.widget.control", "data": {}}, session, {"version": "1.0.0"}))
+    await socket.send(_message("shell", "comm_msg", {"comm_id": comm, "data": {"method": "request_states"}}, session))
+    deadline = time.monotonic() + CONTROL_TIMEOUT
+    try:
+        while True:
+            message = _decode(await asyncio.wait_for(socket.recv(), max(0.01, deadline - time.monotonic())))
+            data = message["content"].get("data", {}) if message["header"]["msg_type"] == "comm_msg" else {}
+            if message["content"].get("comm_id") == comm and data.get("method") == "update_states":
+                return {model_id: entry["state"] for model_id, entry in data["states"].items()}
+    except asyncio.TimeoutError:
+        return None
+    finally:
+        await socket.send(_message("shell", "comm_close", {"comm_id": comm, "data": {}}, session))
+
+
+async def _states_one_by_one(socket, session: str, result: Visit) -> None:
+    """The fallback: every widget comm, then each one's state."""
+    await socket.send(_message("shell", "comm_info_request", {"target_name": "jupyter.widget"}, session))
+    comms = None
+    while comms is None:
+        message = _decode(await socket.recv())
+        if message["header"]["msg_type"] == "comm_info_reply":
+            comms = list(message["content"]["comms"])
+    for comm_id in comms:
+        await socket.send(_message("shell", "comm_msg", {"comm_id": comm_id, "data": {"method": "request_state"}}, session))
+    while len(result.widgets) < len(comms):
+        message = _decode(await socket.recv())
+        data = message["content"].get("data", {}) if message["header"]["msg_type"] == "comm_msg" else {}
+        if data.get("method") == "update" and message["content"]["comm_id"] in comms:
+            result.widgets[message["content"]["comm_id"]] = data["state"]
+
+
+async def _change(socket, session: str, result: Visit, change, start: float) -> None:
+    """A student's value change; waits for the kernel to send a new figure."""
+    model_id, state = change(result.widgets)
+    await socket.send(_message("shell", "comm_msg", {"comm_id": model_id, "data": {"method": "update", "state": state, "buffer_paths": []}}, session))
+    figure_widgets = {comm for comm, state in result.widgets.items() if state.get("_model_name") == "AnyModel" and "_py2js_restyle" in state}
+    while True:
+        message = _decode(await socket.recv())
+        if message["header"]["msg_type"] != "comm_msg" or message["content"].get("data", {}).get("method") != "update":
+            continue
+        state = message["content"]["data"].get("state", {})
+        redrawn_output = any(PLOTLY in output.get("data", {}) for output in state.get("outputs", []))  # a plain figure re-shown
+        redrawn_widget = message["content"]["comm_id"] in figure_widgets and any(key.startswith("_py2js_") for key in state)  # a FigureWidget's data
+        if redrawn_output or redrawn_widget:
+            result.change_seconds = time.perf_counter() - start
+            break
 
 
 def number_field(value: float, model: str = "FloatTextModel"):
@@ -205,7 +243,7 @@ async def browser_visit(browser, url: str, timeout: float = 600.0) -> Visit:
         await page.wait_for_function(DASHBOARD_READY, timeout=timeout * 1000, polling=50)
         result.page_seconds = time.perf_counter() - start
         before = await page.evaluate(TABLE_TEXT)
-        mass = page.locator(".widget-text input").first
+        mass = page.locator(".widget-text:visible input").first
         await mass.fill("1650")
         await mass.press("Enter")
         await page.wait_for_function(f"() => ({TABLE_TEXT})() !== {json.dumps(before)}", timeout=timeout * 1000, polling=50)

@@ -27,6 +27,9 @@ __all__ = ["DASHBOARD", "OptionError", "ServeOptions", "TEMPLATE_ROOT", "default
 #: Folder holding ``voila/templates/vdm`` (put first on JUPYTER_PATH).
 TEMPLATE_ROOT = Path(__file__).resolve().parent.parent / "app" / "share"
 
+#: Seconds after a pooled dashboard is handed out before its replacement starts (a burst settles first).
+POOL_REFILL_DELAY = 30
+
 #: Seconds the executor waits for a kernel to start and for a cell's output under load.
 LOAD_TIMEOUT = 300
 
@@ -52,7 +55,9 @@ def voila_arguments(options: ServeOptions) -> list[str]:
         "--MappingKernelManager.cull_connected=False",
     ]
     if options.pool:
-        arguments += ["--preheat_kernel=True", f"--pool_size={options.pool}"]
+        # Voila refills the pool 1 s after a kernel is handed out; during a burst that refill
+        # (about 2.3 CPU-s a dashboard) competed with the visitors' pages for both cores.
+        arguments += ["--preheat_kernel=True", f"--pool_size={options.pool}", f"--VoilaKernelManager.fill_delay={POOL_REFILL_DELAY}"]
     return arguments
 
 
@@ -79,7 +84,7 @@ def serve(options: ServeOptions) -> int:
     app.max_users, app.pool_size = options.max_users, options.pool
     memory = machine_memory() / 2**30
     say(f"serving {options.notebook.name} at http://{options.host}:{options.port}/ — at most {options.max_users} visitors "
-        f"(this machine: {memory:.1f} GiB; about 200 MB each), pool of {options.pool} preheated dashboards; "
+        f"(this machine: {memory:.1f} GiB; about 230 MB each), pool of {options.pool} preheated dashboards; "
         "status at /vdm/api/status; Ctrl-C or SIGTERM stops it and every kernel")
     if options.pool:
         say(f"filling the pool: about 3 s of this machine per dashboard; a line here says when it is full")

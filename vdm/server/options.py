@@ -12,10 +12,13 @@ import socket
 from dataclasses import dataclass
 from pathlib import Path
 
-#: Memory budgeted per visitor's kernel [bytes]. Measured here: a dashboard kernel is
-#: about 125 MB RSS once the page is drawn and grows to about 150 MB after every screen
-#: was visited (benchmarks/class_load.py, README "A whole class"); 200 MB leaves room.
-MEMORY_PER_VISITOR = 200 * 2**20
+#: Memory budgeted per visitor's kernel [bytes]. Measured here: a dashboard kernel is about
+#: 120 MB RSS once its page is drawn (benchmarks/class_load.py) and about 225 MB after every
+#: screen was visited (the Ride quality screen's design sweep peaks near 330 MB for a moment).
+MEMORY_PER_VISITOR = 230 * 2**20
+
+#: Memory of one preheated dashboard waiting in the pool [bytes] (measured: 119 MB RSS).
+MEMORY_PER_POOLED = 125 * 2**20
 
 #: Memory kept for the operating system, Voila's server and the browser on a lab machine [bytes].
 MEMORY_RESERVE = 2 * 2**30
@@ -41,9 +44,9 @@ def machine_memory() -> int:
 
 
 def default_max_users(pool: int = 0, memory: int | None = None) -> int:
-    """Live visitors this machine's memory holds: (total - reserve) / 200 MB, less the pool, at least 1."""
+    """Live visitors this machine's memory holds: (total - reserve - pool x 125 MB) / 230 MB, at least 1."""
     memory = machine_memory() if memory is None else memory
-    return max(1, (memory - MEMORY_RESERVE) // MEMORY_PER_VISITOR - pool)
+    return max(1, (memory - MEMORY_RESERVE - pool * MEMORY_PER_POOLED) // MEMORY_PER_VISITOR)
 
 
 def _whole_number(option: str, value, minimum: int, allowed: str) -> int:
@@ -87,7 +90,7 @@ class ServeOptions:
         Dashboards kept ready in preheated kernels (Voila's pool), >= 0.
     max_users : int or None
         Live visitors' kernels at most, >= 1; ``None``: :func:`default_max_users`.
-        The visitor past it gets the "class is full" page.
+        The visitor past it gets the "class is full" page. Pooled dashboards are not visitors.
     notebook : Path
         The notebook (or a folder of notebooks, served as ``/voila/render/NAME``).
     cull_idle_seconds : int
