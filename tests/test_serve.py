@@ -282,5 +282,5 @@ def test_the_wheel_with_the_app_extra_serves_the_dashboard_from_any_folder(tmp_p
     assert code == 200
     assert visitors.WIDGET_VIEW in page and "Traceback" not in page
     assert "cdn.jsdelivr.net" not in page
-    installed = subprocess.run([str(venv / "bin" / "python"), "-c", "import vdm.server; print(vdm.server.DASHBOARD)"], capture_output=True, text=True, check=True).stdout
+    installed = subprocess.run([str(venv / "bin" / "python"), "-c", "import vdm.server; print(vdm.server.DASHBOARD)"], capture_output=True, text=True, check=True, cwd=elsewhere).stdout
     assert str(venv) in installed  # served from the installed package, not from this checkout
