@@ -8,9 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from servers import LOCAL_PREFIXES, launch_chromium, voila
-
-import playwright.sync_api as playwright_api  # noqa: E402 - a missing test extra must fail, not skip
+from servers import LOCAL_PREFIXES, voila
 
 SCREENSHOTS = Path(__file__).resolve().parent.parent / "docs" / "screenshots"
 TABS = ["Vehicle", "Track", "Time response", "Frequency response", "Animation", "Modes", "Ride quality"]
@@ -20,14 +18,6 @@ TABS = ["Vehicle", "Track", "Time response", "Frequency response", "Animation", 
 def server(tmp_path_factory):
     with voila(log=tmp_path_factory.mktemp("voila") / "voila.log") as url:
         yield url
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with playwright_api.sync_playwright() as p:
-        browser = launch_chromium(p)
-        yield browser
-        browser.close()
 
 
 @pytest.fixture(scope="module")

@@ -139,6 +139,13 @@ def test_the_visitor_past_the_cap_gets_the_class_is_full_page(tmp_path):
         assert "class full" in (tmp_path / "log").read_text()
 
 
+def test_the_cap_is_exact_when_visitors_come_at_once(tmp_path):
+    with voila(log=tmp_path / "log", options=("--max-users", "3")) as url:
+        visits = asyncio.run(visitors.crowd(url, 5, timeout=300))
+        assert sorted(v.outcome for v in visits) == ["full", "full", "served", "served", "served"], [v.error for v in visits]
+        assert status(url)["visitors"] == 3
+
+
 def test_the_cap_holds_with_a_pool_and_the_pool_refills(tmp_path):
     with voila(log=tmp_path / "log", options=("--max-users", "1", "--pool", "1")) as url:
         wait_for_pool(url, 1)

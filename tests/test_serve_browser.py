@@ -6,24 +6,14 @@ from __future__ import annotations
 
 import pytest
 
-from servers import launch_chromium, voila
+from servers import voila
 from test_serve import kill_kernel
-
-import playwright.sync_api as playwright_api  # noqa: E402 - a missing test extra must fail, not skip
 
 
 @pytest.fixture(scope="module")
 def server(tmp_path_factory):
     with voila(log=tmp_path_factory.mktemp("serve") / "voila.log") as url:
         yield url
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with playwright_api.sync_playwright() as p:
-        browser = launch_chromium(p)
-        yield browser
-        browser.close()
 
 
 def open_dashboard(browser, url):

@@ -30,6 +30,7 @@ import asyncio
 import json
 import shutil
 import time
+import uuid
 
 import tornado.web
 from jupyter_core.utils import ensure_async, run_sync
@@ -60,7 +61,6 @@ class ClassroomKernels:
     """
 
     max_visitors: int | None = None
-    _starting = 0
 
     #: Pooled dashboards built at once. Voila starts the whole pool together; 60 kernels
     #: executing at once kept this 2-core server from answering any request for over 10 s
@@ -102,23 +102,31 @@ class ClassroomKernels:
                     ids.add(task.result()["kernel_id"])
         return ids
 
+    def _starting_kernels(self) -> set[str]:
+        """Visitors' kernels being started, by the id given to them before they are listed."""
+        if "_starting_ids" not in vars(self):
+            self._starting_ids: set[str] = set()
+        return self._starting_ids
+
     def visitor_count(self) -> int:
-        """Kernels that belong to a visitor's page, those still starting included."""
-        return len(set(self.list_kernel_ids()) - self.pooled_kernel_ids()) + self._starting
+        """Kernels that belong to a visitor's page, those still starting included (each once)."""
+        return len((set(self.list_kernel_ids()) | self._starting_kernels()) - self.pooled_kernel_ids())
 
     def _admit(self) -> None:
         if self.max_visitors is not None and self.visitor_count() >= self.max_visitors:
             raise ClassFull(self.max_visitors)
 
-    async def start_kernel(self, *args, **kwargs):
+    async def start_kernel(self, *args, kernel_id=None, **kwargs):
         # Only a visitor's cold start comes here: the pool's own starts call past this
-        # class (VoilaKernelManager._initialize uses super().start_kernel).
+        # class (VoilaKernelManager._initialize uses super().start_kernel). The id is chosen
+        # here so that a kernel being started is counted once, listed or not yet.
         self._admit()
-        self._starting += 1
+        kernel_id = kernel_id or str(uuid.uuid4())
+        self._starting_kernels().add(kernel_id)
         try:
-            return await ensure_async(super().start_kernel(*args, **kwargs))
+            return await ensure_async(super().start_kernel(*args, kernel_id=kernel_id, **kwargs))
         finally:
-            self._starting -= 1
+            self._starting_kernels().discard(kernel_id)
 
     async def get_rendered_notebook(self, *args, **kwargs):
         self._admit()
