@@ -291,3 +291,28 @@ def test_the_wheel_with_the_app_extra_serves_the_dashboard_from_any_folder(tmp_p
     assert "cdn.jsdelivr.net" not in page
     installed = subprocess.run([str(venv / "bin" / "python"), "-c", "import vdm.server; print(vdm.server.DASHBOARD)"], capture_output=True, text=True, check=True, cwd=elsewhere).stdout
     assert str(venv) in installed  # served from the installed package, not from this checkout
+
+
+def test_a_link_round_trip_inside_one_kernel():
+    """Link to this design -> open_link in a fresh dashboard gives the same vehicle, road, speed and tab."""
+    import vdm.app
+
+    first = vdm.app.build()
+    first.session.update(vehicle=dataclasses.replace(vdm.presets.suv(), mass=2222.0))
+    first.select("Track")
+    first.track.kind.value = "sine"
+    first.track.controls["sine"]["amplitude"].set(12.0, notify=True)
+    first.speed.set(54.0, notify=True)
+    first.speed.text.value = -1.0  # refused: the link must carry the speed in use, 54 km/h
+    first.select("Modes")
+    query, why = first.link_query()
+    assert why is None
+
+    second = vdm.app.build()
+    assert second.open_link(query)
+    assert second.session.vehicle == first.session.vehicle
+    assert second.session.road.name == first.session.road.name
+    assert second.session.speed == pytest.approx(first.session.speed) == pytest.approx(15.0)
+    assert second.screens[second.tabs.selected_index].title == "Modes"
+    second.select("Track")
+    assert second.track.kind.value == "sine" and second.track.controls["sine"]["amplitude"].value == 12.0

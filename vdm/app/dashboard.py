@@ -86,7 +86,7 @@ class Dashboard:
         else:
             why = None
         tab = self.screens[self.tabs.selected_index or 0].title
-        return link.make_query(self.session.vehicle, road, self.speed.value, tab), why
+        return link.make_query(self.session.vehicle, road, 3.6 * self.session.speed, tab), why  # the speed in use, km/h
 
     def open_link(self, query: str) -> bool:
         """Open the design a link's query string describes (see :mod:`vdm.app.link`).

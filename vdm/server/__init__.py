@@ -84,10 +84,10 @@ def serve(options: ServeOptions) -> int:
     app.max_users, app.pool_size = options.max_users, options.pool
     memory = machine_memory() / 2**30
     say(f"serving {options.notebook.name} at http://{options.host}:{options.port}/ — at most {options.max_users} visitors "
-        f"(this machine: {memory:.1f} GiB; about 230 MB each), pool of {options.pool} preheated dashboards; "
+        f"(this machine: {memory:.1f} GiB; 230 MB budgeted each), pool of {options.pool} preheated dashboards; "
         "status at /vdm/api/status; Ctrl-C or SIGTERM stops it and every kernel")
     if options.pool:
-        say(f"filling the pool: about 3 s of this machine per dashboard; a line here says when it is full")
+        say("filling the pool, two dashboards at a time (about 1.3 s of this machine each); a line here says when it is full")
     app.initialize(voila_arguments(options))
     app.start()
     return 0
