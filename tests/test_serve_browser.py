@@ -55,3 +55,17 @@ def test_a_page_whose_kernel_dies_says_so_and_offers_a_reload(server, browser):
     page.wait_for_selector(".js-plotly-plot", timeout=180_000)
     assert page.locator("#vdm-stopped").count() == 0
     page.close()
+
+
+def test_a_page_whose_kernel_is_culled_says_so(server, browser):
+    import urllib.request
+
+    page = open_dashboard(browser, server)
+    kernel = page.evaluate("() => JSON.parse(document.getElementById('jupyter-config-data').textContent).kernelId")
+    # the server shuts the kernel down, as the idle culler does (kernel_manager.shutdown_kernel), the page staying open
+    request = urllib.request.Request(server + f"voila/api/shutdown/{kernel}", method="POST", data=b"")
+    with urllib.request.urlopen(request, timeout=60) as response:
+        assert response.status == 204
+    page.wait_for_selector("#vdm-stopped", timeout=30_000)
+    assert "was shut down" in page.inner_text("#vdm-stopped")
+    page.close()
