@@ -103,6 +103,8 @@ def jupyterlab(root: Path, port: int | None = None, log: Path | None = None):
         sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}", "--ServerApp.ip=localhost",
         "--ServerApp.token=", "--ServerApp.password=", "--ServerApp.disable_check_xsrf=True", "--allow-root",
         f"--ServerApp.root_dir={root}", "--LabApp.expose_app_in_browser=True", "--LabServerApp.open_browser=False",
+        # its own workspace and settings: the user's (~/.jupyter/lab) restore notebooks opened by earlier runs
+        f"--LabServerApp.workspaces_dir={root / '.lab-workspaces'}", f"--LabServerApp.user_settings_dir={root / '.lab-settings'}",
     ]
     with running(command, port, log=log, cwd=root):
         yield f"http://localhost:{port}/"

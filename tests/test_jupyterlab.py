@@ -46,9 +46,9 @@ def open_and_run(url, browser, notebook):
     page.on("request", lambda request: page.requests.append(request.url))
     page.goto(url + "lab/tree/" + notebook, wait_until="domcontentloaded", timeout=180_000)
     page.wait_for_function("() => window.jupyterapp && document.querySelector('.jp-Notebook .jp-Cell') !== null", timeout=180_000)
-    page.wait_for_function(
-        "() => { const w = window.jupyterapp.shell.currentWidget; return w && w.sessionContext && w.sessionContext.session && w.sessionContext.session.kernel; }",
-        timeout=180_000,
+    page.wait_for_function(  # the current widget is this notebook (not another one restored) and has its kernel
+        "(path) => { const w = window.jupyterapp.shell.currentWidget; return w && w.context && w.context.path === path && w.sessionContext && w.sessionContext.session && w.sessionContext.session.kernel; }",
+        arg=notebook, timeout=180_000,
     )
     page.wait_for_timeout(2000)
     page.evaluate("window.jupyterapp.commands.execute('notebook:run-all-cells')")
