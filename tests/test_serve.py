@@ -266,7 +266,12 @@ def test_a_killed_kernel_is_reported_dead_and_its_slot_freed(tmp_path):
     with voila(log=tmp_path / "log") as url:
         kernel = visitors.kernel_id_of(get(url)[1])
         kill_kernel(kernel)
-        assert get(url + f"vdm/api/kernels/{kernel}")[0] == 410
+        deadline = time.monotonic() + 10  # the page's watchdog asks every 4 s: dead must be reported within that
+        codes = [get(url + f"vdm/api/kernels/{kernel}")[0]]
+        while codes[-1] == 200 and time.monotonic() < deadline:
+            time.sleep(0.5)
+            codes.append(get(url + f"vdm/api/kernels/{kernel}")[0])
+        assert codes[-1] == 410, codes
         assert get(url + f"vdm/api/kernels/{kernel}")[0] == 404
         assert status(url)["visitors"] == 0
 
