@@ -228,7 +228,6 @@ class ClassroomVoila(voila_app.Voila):
     name = "vdm-voila"
     max_users = 0  # set by vdm.server.serve before start
     pool_size = 0
-    _announced_full = False
     _started_at = 0.0
 
     def init_settings(self):
