@@ -75,12 +75,12 @@ def test_invalid_value_shows_the_message_and_keeps_the_figures(dashboard):
     good_vehicle, good_figure, good_table = dashboard.session.vehicle, vehicle_screen.figure.outputs, vehicle_screen.table.value
     control = vehicle_screen.controls[("body", "mass")]
     control.text.value = -5.0
-    assert "Vehicle.mass must be &gt; 0 kg, got -5.0 kg" in control.error.value
+    assert "Vehicle.mass must be a finite number &gt; 0 kg, got -5.0 kg" in control.error.value
     assert dashboard.session.vehicle is good_vehicle
     assert vehicle_screen.figure.outputs is good_figure and vehicle_screen.table.value == good_table
     wheels = vehicle_screen.controls[("rear", "wheels")]
     wheels.text.value = 1.5
-    assert "Axle.wheels must be a positive integer" in wheels.error.value
+    assert "Axle.wheels must be an integer &gt;= 1" in wheels.error.value
     control.text.value = 1600.0  # a good value clears the message
     assert control.error.value == "" and dashboard.session.vehicle.mass == 1600.0
 
@@ -217,14 +217,14 @@ def test_ride_quality_screen_numbers_and_map_click(dashboard):
     vehicle = dashboard.session.vehicle
     analysis = ride.random_response(vehicle, roads.iso8608("C"), dashboard.session.speed)
     assert f"{ride.weighted_rms(analysis, vehicle):.3f} m/s²" in ride_screen.numbers.value
-    assert f"{ride.road_holding(analysis, vehicle)['front']['ratio']:.3f}" in ride_screen.numbers.value
+    assert f"{ride.road_holding(analysis, vehicle).front.ratio:.3f}" in ride_screen.numbers.value
     from vdm.app.session import SWEEP_DAMPERS, SWEEP_SPRINGS
 
     grid = ride.sweep(vehicle, roads.iso8608("C"), dashboard.session.speed, SWEEP_SPRINGS, SWEEP_DAMPERS)
     assert_shown(ride_screen.figure.data[0].x, grid.comfort.ravel())
 
     class Points:
-        point_inds = [2 * 25 + 7]
+        point_inds = [2 * SWEEP_DAMPERS.size + 7]
 
     ride_screen._clicked(None, Points(), None)
     loaded = dashboard.session.vehicle

@@ -132,7 +132,6 @@ def test_vectorised_result_is_read_only(vehicle):
         (dict(frequency_hz=[-1.0]), "finite and >= 0"),
         (dict(frequency_hz=[np.nan]), "finite and >= 0"),
         (dict(frequency_hz=[1.0, np.inf]), "finite and >= 0"),
-        (dict(frequency_hz=["a"]), "numbers"),
         (dict(frequency_hz=[[1.0]]), "1-D"),
         (dict(frequency_hz=[1.0], excitation="sideways"), "in_phase, anti_phase, front, rear, road"),
         (dict(frequency_hz=[1.0], excitation="road"), "needs speed"),
@@ -143,6 +142,12 @@ def test_vectorised_result_is_read_only(vehicle):
 )
 def test_bad_analysis_input(vehicle, kwargs, message):
     with pytest.raises(ValueError, match=message):
+        vdm.frequency_response(vehicle, **kwargs)
+
+
+@pytest.mark.parametrize("kwargs", [dict(frequency_hz=["a"]), dict(frequency_hz=[1.0], excitation="road", speed="fast")])
+def test_analysis_input_that_is_not_numbers_raises_type_error(vehicle, kwargs):
+    with pytest.raises(TypeError, match="must be .*(numbers|finite number > 0 m/s)"):
         vdm.frequency_response(vehicle, **kwargs)
 
 

@@ -32,10 +32,8 @@ def test_lab_5_limits_can_be_met_and_the_paper_car_misses_them(capsys):
     def measures(spring_kn, damper):
         axles = {side: dataclasses.replace(getattr(car, side), spring_stiffness=1000 * spring_kn, damping=damper) for side in ("front", "rear")}
         design = dataclasses.replace(car, **axles)
-        result = ride.random_response(design, road, speed)
-        return {"comfort": ride.weighted_rms(result, design),
-                "holding": max(v["ratio"] for v in ride.road_holding(result, design).values()),
-                "travel": 1000 * max(v["three_sigma"] for v in ride.working_space(result, 0.1).values())}
+        m = ride.measures(ride.random_response(design, road, speed), design)
+        return {"comfort": m.comfort, "holding": m.road_holding, "travel": 1000 * m.working_space}
 
     target = DesignTarget("lab 5", measures, {"comfort": (0.50, "m/s²"), "holding": (0.30, "-"), "travel": (100, "mm")})
     assert target.check(7.5, 500) is True  # springs x0.5, dampers x2: a point of the sweep that meets all three

@@ -18,33 +18,33 @@ def good_axle(**overrides):
 @pytest.mark.parametrize("field", AXLE_FIELDS_POSITIVE)
 @pytest.mark.parametrize("value", [0.0, -1.0])
 def test_axle_positive_fields_reject_non_positive(field, value):
-    with pytest.raises(ValueError, match=rf"Axle\.{field} must be > 0 .*got {value!r}"):
+    with pytest.raises(ValueError, match=rf"Axle\.{field} must be a finite number > 0 (m|kg|N/m), got {value!r}"):
         good_axle(**{field: value})
 
 
 @pytest.mark.parametrize("field", AXLE_FIELDS_POSITIVE + ["damping"])
 @pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf])
 def test_axle_fields_must_be_finite(field, value):
-    with pytest.raises(ValueError, match=rf"Axle\.{field} must be finite"):
+    with pytest.raises(ValueError, match=rf"Axle\.{field} must be a finite number >?=? 0 .*, got -?(nan|inf)"):
         good_axle(**{field: value})
 
 
 @pytest.mark.parametrize("field", AXLE_FIELDS_POSITIVE + ["damping"])
 @pytest.mark.parametrize("value", ["12", None, True, [1.0]])
 def test_axle_fields_must_be_numbers(field, value):
-    with pytest.raises(TypeError, match=rf"Axle\.{field} must be a real number"):
+    with pytest.raises(TypeError, match=rf"Axle\.{field} must be a finite number .*, got .* of type"):
         good_axle(**{field: value})
 
 
 def test_damping_may_be_zero_but_not_negative():
     assert good_axle(damping=0).damping == 0.0
-    with pytest.raises(ValueError, match=r"Axle\.damping must be >= 0 N s/m, got -1\.0"):
+    with pytest.raises(ValueError, match=r"Axle\.damping must be a finite number >= 0 N s/m, got -1\.0"):
         good_axle(damping=-1.0)
 
 
-@pytest.mark.parametrize("wheels, error", [(0, ValueError), (-2, ValueError), (1.5, TypeError), ("2", TypeError), (True, TypeError)])
+@pytest.mark.parametrize("wheels, error", [(0, ValueError), (-2, ValueError), (1.5, ValueError), ("2", TypeError), (True, TypeError)])
 def test_wheels_must_be_a_positive_integer(wheels, error):
-    with pytest.raises(error, match=r"Axle\.wheels must be a positive integer"):
+    with pytest.raises(error, match=r"Axle\.wheels must be an integer >= 1, got"):
         good_axle(wheels=wheels)
 
 
@@ -59,11 +59,11 @@ def test_wheels_scale_the_lumped_axle():
 @pytest.mark.parametrize("field", ["mass", "pitch_inertia"])
 def test_vehicle_fields(field):
     vehicle = vdm.presets.paper()
-    with pytest.raises(ValueError, match=rf"Vehicle\.{field} must be > 0"):
+    with pytest.raises(ValueError, match=rf"Vehicle\.{field} must be a finite number > 0 kg"):
         dataclasses.replace(vehicle, **{field: -5})
-    with pytest.raises(ValueError, match=rf"Vehicle\.{field} must be finite"):
+    with pytest.raises(ValueError, match=rf"Vehicle\.{field} must be a finite number > 0 kg.*, got nan"):
         dataclasses.replace(vehicle, **{field: math.nan})
-    with pytest.raises(TypeError, match=rf"Vehicle\.{field} must be a real number"):
+    with pytest.raises(TypeError, match=rf"Vehicle\.{field} must be a finite number > 0 kg.* of type str"):
         dataclasses.replace(vehicle, **{field: "heavy"})
 
 
@@ -93,7 +93,7 @@ def test_from_dict_rejects_missing_unknown_and_bad_values():
         vdm.Vehicle.from_dict({**data, "colour": "red"})
     with pytest.raises(ValueError, match=r"vehicle\.front has unknown field.*springs"):
         vdm.Vehicle.from_dict({**data, "front": {**data["front"], "springs": 1}})
-    with pytest.raises(ValueError, match=r"Axle\.tire_radius must be > 0"):
+    with pytest.raises(ValueError, match=r"Axle\.tire_radius must be a finite number > 0 m"):
         vdm.Vehicle.from_dict({**data, "rear": {**data["rear"], "tire_radius": -0.3}})
     with pytest.raises(ValueError, match="unknown vehicle format"):
         vdm.Vehicle.from_dict({**data, "format": "other/9"})

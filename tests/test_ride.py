@@ -95,29 +95,29 @@ def test_road_holding_probability_is_the_gaussian_tail():
     vehicle = vdm.presets.paper()
     analysis = ride.random_response(vehicle, roads.iso8608("D"), 25.0)
     result = ride.road_holding(analysis, vehicle)
-    front = result["front"]
-    assert front["ratio"] == pytest.approx(front["rms_force"] / vdm.static_deflection(vehicle).front_wheel_load)
-    z = 1 / front["ratio"]
-    assert front["lift_off_probability"] == pytest.approx(0.5 * math.erfc(z / math.sqrt(2)))
+    front = result.front
+    assert front.ratio == pytest.approx(front.rms_force / vdm.static_deflection(vehicle).front_wheel_load)
+    z = 1 / front.ratio
+    assert front.lift_off_probability == pytest.approx(0.5 * math.erfc(z / math.sqrt(2)))
     rougher = ride.road_holding(ride.random_response(vehicle, roads.iso8608("E"), 25.0), vehicle)
-    assert rougher["front"]["ratio"] == pytest.approx(2 * front["ratio"], rel=1e-9)  # class E: 4x the PSD, 2x the RMS
+    assert rougher.front.ratio == pytest.approx(2 * front.ratio, rel=1e-9)  # class E: 4x the PSD, 2x the RMS
 
 
 def test_tensile_tyre_contact_is_reported_on_a_big_bump():
     vehicle = vdm.presets.paper()
     response = vdm.simulate(vehicle, roads.bump(height=0.12, length=0.3, start=1.0), 15.0, 3.0)
     contact = ride.tensile_tyre_contact(response, vehicle)
-    assert contact["front"]["fraction"] > 0 and contact["front"]["first_time"] > 1.0 / 15.0
+    assert contact.front.fraction > 0 and contact.front.first_time > 1.0 / 15.0
     gentle = vdm.simulate(vehicle, roads.bump(height=0.005, length=2.0, start=1.0), 5.0, 3.0)
-    assert ride.tensile_tyre_contact(gentle, vehicle)["front"]["fraction"] == 0.0
+    assert ride.tensile_tyre_contact(gentle, vehicle).front.fraction == 0.0
 
 
 def test_working_space():
     vehicle = vdm.presets.paper()
     analysis = ride.random_response(vehicle, roads.iso8608("C"), 20.0)
     space = ride.working_space(analysis, travel=0.08)
-    assert space["front"]["three_sigma"] == pytest.approx(3 * analysis.rms("front_suspension_deflection"))
-    assert space["front"]["meets"] == (space["front"]["three_sigma"] <= 0.08)
+    assert space.front.three_sigma == pytest.approx(3 * analysis.rms("front_suspension_deflection"))
+    assert space.front.meets == (space.front.three_sigma <= 0.08)
     with pytest.raises(ValueError, match="travel must be a finite number > 0 m, got -1"):
         ride.working_space(analysis, travel=-1)
 
@@ -125,12 +125,15 @@ def test_working_space():
 def test_flat_ride_checks():
     vehicle = vdm.presets.paper()
     checks = ride.flat_ride(vehicle)
-    assert checks["dynamic_index"]["value"] == pytest.approx(2400 / 1500 / (1.17 * 1.68))
+    assert checks.dynamic_index.value == pytest.approx(2400 / 1500 / (1.17 * 1.68))
     rate = 15e3 * 150e3 / 165e3
-    assert checks["front_ride_frequency_hz"]["value"] == pytest.approx(math.sqrt(rate / (1500 * 1.68 / 2.85 / 2)) / (2 * math.pi))
+    assert checks.front_ride_frequency.value == pytest.approx(math.sqrt(rate / (1500 * 1.68 / 2.85 / 2)) / (2 * math.pi))
     decoupled = vdm.Vehicle(1500.0, 1500.0 * 1.2 * 1.5, vehicle.front, vehicle.rear)
-    assert ride.flat_ride(decoupled)["dynamic_index"]["value"] == pytest.approx(1500 * 1.2 * 1.5 / 1500 / (1.17 * 1.68))
-    assert all({"value", "rule", "meets"} <= set(check) for check in checks.values())
+    assert ride.flat_ride(decoupled).dynamic_index.value == pytest.approx(1500 * 1.2 * 1.5 / 1500 / (1.17 * 1.68))
+    assert len(checks.checks) == 6
+    for check in checks.checks:  # every check has a written label, a unit and a rule; none is an identifier
+        assert check.label and "_" not in check.label and check.unit in ("Hz", "-") and check.rule
+        assert isinstance(check.meets, bool)
 
 
 def test_golden_car_transition_matches_sayers_published_coefficients():
@@ -153,8 +156,13 @@ def test_iri_limits():
     smooth, rough = roads.iso8608("A", length=400.0, harmonics=1600), roads.iso8608("D", length=400.0, harmonics=1600)
     xs = np.arange(0.0, 400.0, 0.05)
     assert ride.iri(xs, rough(xs)) == pytest.approx(8 * ride.iri(xs, smooth(xs)), rel=1e-6)  # same phases, 8x the amplitude
-    with pytest.raises(ValueError, match="longer than 11.25 m"):
+    with pytest.raises(ValueError, match="at least 11.25 m long for the IRI"):
         ride.iri([0.0, 5.0], [0.0, 0.0])
+    assert roads.iri is ride.iri  # a property of the profile: it lives with the roads
+    road = roads.iso8608("D", length=400.0, harmonics=1600)
+    assert road.iri() == pytest.approx(ride.iri(xs, road(xs)), rel=1e-12)
+    with pytest.raises(ValueError, match="at least 11.25 m"):
+        roads.sine(length=10.0).iri()
 
 
 def test_sweep_equals_single_design_analyses():
@@ -166,9 +174,9 @@ def test_sweep_equals_single_design_analyses():
         one = ride.random_response(design, road, 20.0, points=400)
         assert grid.comfort[i, j] == pytest.approx(ride.weighted_rms(one, design), rel=1e-9)
         holding = ride.road_holding(one, design)
-        assert grid.road_holding[i, j] == pytest.approx(max(holding["front"]["ratio"], holding["rear"]["ratio"]), rel=1e-9)
+        assert grid.road_holding[i, j] == pytest.approx(max(holding.front.ratio, holding.rear.ratio), rel=1e-9)
         space = ride.working_space(one, 0.1)
-        assert grid.working_space[i, j] == pytest.approx(max(space["front"]["three_sigma"], space["rear"]["three_sigma"]), rel=1e-9)
+        assert grid.working_space[i, j] == pytest.approx(max(space.front.three_sigma, space.rear.three_sigma), rel=1e-9)
     assert grid.design(vehicle, 1, 0).front.damping == pytest.approx(0.5 * vehicle.front.damping)
 
 
@@ -177,7 +185,7 @@ def test_compare_two_designs():
     base = ride.random_response(vdm.presets.paper(), road, 20.0)
     stiffer = ride.random_response(ride.scaled(vdm.presets.paper(), 1.5, 1.0), road, 20.0)
     table = ride.compare(base, stiffer, ["body", "front_tire_force"])
-    assert table["body"]["ratio"] == pytest.approx(stiffer.rms("body") / base.rms("body"))
+    assert table["body"].ratio == pytest.approx(stiffer.rms("body") / base.rms("body"))
 
 
 def test_random_response_bad_input():

@@ -117,19 +117,24 @@ def test_csv_size_cap(monkeypatch):
     [
         (lambda: roads.gillespie(harmonics=0), "harmonics must be an integer from 1 to 10,000, got 0"),
         (lambda: roads.gillespie(harmonics=10_001), "harmonics must be an integer from 1 to 10,000"),
-        (lambda: roads.gillespie(harmonics=2.5), "harmonics must be an integer"),
-        (lambda: roads.gillespie(length=0.0), "length must be > 0"),
-        (lambda: roads.gillespie(length=-5.0), "length must be > 0"),
-        (lambda: roads.gillespie(roughness=-1.0), "roughness must be > 0"),
+        (lambda: roads.gillespie(length=0.0), "length must be a finite number > 0 m, got"),
+        (lambda: roads.gillespie(length=-5.0), "length must be a finite number > 0 m, got"),
+        (lambda: roads.gillespie(roughness=-1.0), "roughness must be a finite number > 0 m, got -1.0"),
         (lambda: roads.gillespie(seed=-1), "seed must be a non-negative integer"),
         (lambda: roads.iso8608("Z"), "road_class must be one of A, B, C, D, E, F, G, H"),
-        (lambda: roads.bump(height=0.0), "height must be > 0"),
+        (lambda: roads.bump(height=0.0), "height must be a finite number > 0 m, got 0.0"),
         (lambda: roads.bump(shape="square"), "shape must be 'half_sine' or 'cosine'"),
-        (lambda: roads.sine(wavelength=0.0), "wavelength must be > 0"),
+        (lambda: roads.sine(wavelength=0.0), "wavelength must be a finite number > 0 m"),
         (lambda: roads.step(height=0.0), "height must be non-zero"),
         (lambda: roads.profile([0.0, 0.0], [0.0, 1.0]), "point 1: distance 0.0 m is not greater"),
     ],
 )
 def test_bad_road_parameters(call, message):
     with pytest.raises(ValueError, match=message):
+        call()
+
+
+@pytest.mark.parametrize("call", [lambda: roads.gillespie(harmonics=2.5), lambda: roads.gillespie(length="long"), lambda: roads.bump(height=None)])
+def test_road_parameters_that_are_not_numbers_raise_type_error(call):
+    with pytest.raises(TypeError, match="must be .*, got .* of type"):
         call()

@@ -26,37 +26,15 @@ import dataclasses
 
 import numpy as np
 
-from .model import matrices
+from .model import coordinate_transfer, matrices
 from .outputs import OUTPUT_NAMES, check_output, check_quantity, output_map
 from .parameters import Vehicle
-from .validation import positive
+from .validation import check_frequencies, check_speed
 
 __all__ = ["EXCITATIONS", "FrequencyResponse", "frequency_response", "amplitude", "phase_deg"]
 
 #: The excitations :func:`frequency_response` accepts.
 EXCITATIONS = ("in_phase", "anti_phase", "front", "rear", "road")
-
-
-def check_speed(speed) -> float:
-    """Return ``speed`` [m/s] as a float, or raise ``ValueError`` unless finite and > 0."""
-    return positive("speed", speed, "m/s")
-
-
-def check_frequencies(frequency_hz) -> np.ndarray:
-    """Return ``frequency_hz`` as a 1-D float array, or raise ``ValueError``."""
-    try:
-        frequencies = np.array(frequency_hz, dtype=float, ndmin=1)  # a copy: made read-only below
-    except (TypeError, ValueError):
-        raise ValueError(f"frequency_hz must be numbers [Hz], got {frequency_hz!r}") from None
-    if frequencies.ndim != 1:
-        raise ValueError(f"frequency_hz must be a 1-D array, got shape {frequencies.shape}")
-    bad = ~np.isfinite(frequencies) | (frequencies < 0)
-    if np.any(bad):
-        raise ValueError(
-            f"frequency_hz must be finite and >= 0 Hz; got {frequencies[bad][0]!r} "
-            f"at index {int(np.flatnonzero(bad)[0])}"
-        )
-    return frequencies
 
 
 def excitation_vector(excitation: str, omega: np.ndarray, wheelbase: float, speed=None) -> np.ndarray:
@@ -75,26 +53,16 @@ def excitation_vector(excitation: str, omega: np.ndarray, wheelbase: float, spee
     return np.column_stack([front * ones, rear * ones])
 
 
-def coordinate_transfer(vehicle: Vehicle, omega: np.ndarray) -> np.ndarray:
-    """Complex gain of ``q = [y_v, theta, y_rd, y_rt]`` to each road input, shape (n, 4, 2).
-
-    Solves ``(K - omega^2 M + i omega C) Q = K_u`` for all ``omega`` [rad/s] at once.
-    """
-    mats = matrices(vehicle)
-    dynamic_stiffness = mats.stiffness - (omega**2)[:, None, None] * mats.mass + 1j * omega[:, None, None] * mats.damping
-    return np.linalg.solve(dynamic_stiffness, np.broadcast_to(mats.input_stiffness, (omega.size, 4, 2)))
-
-
 def transfer_per_input(vehicle: Vehicle, omega: np.ndarray) -> np.ndarray:
     """Complex gain of every output to each road input, shape (n_freq, n_outputs, 2).
 
     Entry ``[j, i, 0]`` is output ``OUTPUT_NAMES[i]`` per metre of front road input
-    at ``omega[j]`` [rad/s]; ``[..., 1]`` the same for the rear input.
+    at ``omega[j]`` [rad/s]; ``[..., 1]`` the same for the rear input. Each output
+    ``y = C_q q + C_v q' + D u`` is a row ``[C_q, C_v]`` of the state, summed over
+    the modes by :func:`vdm.model.coordinate_transfer`.
     """
     outputs = output_map(vehicle)
-    i_omega = 1j * omega[:, None, None]
-    gains = (outputs.position + i_omega * outputs.velocity) @ coordinate_transfer(vehicle, omega)
-    return gains + outputs.road
+    return coordinate_transfer(matrices(vehicle), omega, outputs.state_rows) + outputs.road
 
 
 @dataclasses.dataclass(frozen=True)
@@ -173,12 +141,16 @@ class FrequencyResponse:
 
 
 def amplitude(response: np.ndarray, db: bool = False) -> np.ndarray:
-    """Amplitude of a complex response: ``|H|`` or ``20 log10 |H|`` [dB]."""
+    """Amplitude of a complex response: ``|H|``, or ``20 log10 |H|`` [dB re 1 unit per m].
+
+    An exactly zero amplitude (pitch at 0 Hz under in-phase input) has no dB
+    value: it is NaN, drawn as a gap.
+    """
     magnitude = np.abs(response)
     if not db:
         return magnitude
     with np.errstate(divide="ignore"):
-        return 20.0 * np.log10(magnitude)
+        return np.where(magnitude > 0, 20.0 * np.log10(magnitude), np.nan)
 
 
 def phase_deg(response: np.ndarray) -> np.ndarray:

@@ -36,15 +36,24 @@ times its number of wheels.
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 
 from .parameters import Vehicle
 
-__all__ = ["Matrices", "matrices", "DOF_NAMES"]
+__all__ = ["Matrices", "matrices", "ModalBasis", "coordinate_transfer", "DESIGN_CACHE_SIZE"]
 
-#: Names of the four coordinates, in the order of ``q``.
-DOF_NAMES = ("body", "pitch", "front_wheel", "rear_wheel")
+#: Designs whose matrices (and eigen-decomposition) are kept, most recent first:
+#: every stage of one recompute (modes, frequency, time response, ride) then
+#: builds them once. A few kB per design.
+DESIGN_CACHE_SIZE = 64
+
+#: Largest condition number of the eigenvector matrix for which responses are
+#: summed over the modes (:func:`coordinate_transfer`); above it (a nearly
+#: defective system, e.g. a critically damped mode) they are solved directly.
+#: Errors of the modal sum grow like ``cond * machine epsilon`` (1e-10 here).
+MODAL_CONDITION_LIMIT = 1e6
 
 
 def _readonly(array: np.ndarray) -> np.ndarray:
@@ -80,6 +89,45 @@ class Matrices:
     state: np.ndarray
     input: np.ndarray
 
+    @functools.cached_property
+    def modal_basis(self) -> "ModalBasis":
+        """Eigen-decomposition of :attr:`state`, computed on first use and kept."""
+        return ModalBasis.of(self.state, self.input)
+
+
+@dataclasses.dataclass(frozen=True)
+class ModalBasis:
+    """``A = V diag(lambda) V^-1`` and the input in modal coordinates.
+
+    Attributes
+    ----------
+    eigenvalues : ndarray, shape (8,), complex
+        ``lambda`` [1/s], as :func:`numpy.linalg.eig` returns them.
+    vectors : ndarray, shape (8, 8), complex
+        ``V``, columns the eigenvectors over the state ``[q, q']``.
+    modal_input : ndarray, shape (8, 2), complex
+        ``V^-1 B``: how each road input drives each modal coordinate.
+    condition : float
+        2-norm condition number of ``V``.
+    """
+
+    eigenvalues: np.ndarray
+    vectors: np.ndarray
+    modal_input: np.ndarray
+    condition: float
+
+    @classmethod
+    def of(cls, state: np.ndarray, state_input: np.ndarray) -> "ModalBasis":
+        eigenvalues, vectors = np.linalg.eig(state)
+        condition = float(np.linalg.cond(vectors))
+        modal_input = np.linalg.solve(vectors, state_input.astype(complex)) if np.isfinite(condition) else np.full(state_input.shape, np.nan, complex)
+        return cls(*(_readonly(a) for a in (eigenvalues, vectors, modal_input)), condition)
+
+    @property
+    def usable(self) -> bool:
+        """Whether sums over the modes are accurate (see :data:`MODAL_CONDITION_LIMIT`)."""
+        return self.condition < MODAL_CONDITION_LIMIT
+
 
 def _suspension_matrix(front, rear, l_d: float, l_t: float) -> np.ndarray:
     """Body-wheel coupling of two suspension elements (springs or dampers).
@@ -100,8 +148,12 @@ def _suspension_matrix(front, rear, l_d: float, l_t: float) -> np.ndarray:
     )
 
 
+@functools.lru_cache(maxsize=DESIGN_CACHE_SIZE)
 def matrices(vehicle: Vehicle) -> Matrices:
     """Build ``M``, ``C``, ``K`` and the state-space form of eq. (5)-(8).
+
+    Built once per design (a frozen :class:`~vdm.Vehicle` is its own key) and
+    shared by every analysis of it; the arrays are read-only.
 
     Parameters
     ----------
@@ -128,3 +180,42 @@ def matrices(vehicle: Vehicle) -> Matrices:
     state = np.block([[np.zeros((4, 4)), np.eye(4)], [-inverse_mass @ stiffness, -inverse_mass @ damping]])
     state_input = np.vstack([np.zeros((4, 2)), inverse_mass @ input_stiffness])
     return Matrices(*(_readonly(a) for a in (mass, damping, stiffness, input_stiffness, state, state_input)))
+
+
+def coordinate_transfer(mats: Matrices, omega: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
+    """Complex gain of the state (or of ``rows @ state``) to each road input, shape (n, r, 2).
+
+    The steady state of ``x' = A x + B u`` under ``u = U e^{i omega t}`` is
+    ``X = (i omega I - A)^-1 B U``. With ``A = V diag(lambda) V^-1`` (eigenvalues
+    [1/s]) this is the sum over the eight modes::
+
+        X = sum_j V[:, j] (V^-1 B)[j, :] / (i omega - lambda_j)
+
+        = (K - omega^2 M + i omega C)^-1 K_u U   for the first four rows (q)
+
+    one (n x 8) by (8 x 2 r) product for all ``omega`` [rad/s] at once. Where
+    the eigenvectors are ill-conditioned (:attr:`ModalBasis.usable` false) the
+    4 x 4 system is solved per frequency instead. ``rows`` (r, 8) picks
+    combinations of the state (default: ``q``, the first four).
+    """
+    omega = np.asarray(omega, dtype=float)
+    if rows is None:
+        rows = np.eye(4, 8)
+    basis = mats.modal_basis
+    if basis.usable:
+        residues = (rows @ basis.vectors)[:, :, None] * basis.modal_input[None, :, :]  # (r, 8, 2)
+        poles = 1.0 / (1j * omega[:, None] - basis.eigenvalues[None, :])  # (n, 8)
+        gains = (poles @ residues.transpose(1, 0, 2).reshape(8, -1)).reshape(omega.size, rows.shape[0], 2)
+        static = omega == 0
+        if static.any():  # the static gain K^-1 K_u solved directly: its exact zeros (pitch under equal inputs) stay exact
+            gains[static] = _direct_transfer(mats, omega[static], rows)
+        return gains
+    return _direct_transfer(mats, omega, rows)
+
+
+def _direct_transfer(mats: Matrices, omega: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """:func:`coordinate_transfer` by one 4 x 4 solve per frequency."""
+    dynamic_stiffness = mats.stiffness - (omega**2)[:, None, None] * mats.mass + 1j * omega[:, None, None] * mats.damping
+    q = np.linalg.solve(dynamic_stiffness, np.broadcast_to(mats.input_stiffness, (omega.size, 4, 2)))
+    state = np.concatenate([q, 1j * omega[:, None, None] * q], axis=1)  # [Q, i omega Q]
+    return rows @ state

@@ -16,6 +16,7 @@ and ``f_d = 0``.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import itertools
 
 import numpy as np
@@ -112,7 +113,7 @@ def _pair_real_roots(roots: np.ndarray, targets: np.ndarray) -> list[tuple[float
 
 def _damped_modes(mats, mass_diagonal: np.ndarray) -> list[tuple]:
     """Modes ``(omega_n, zeta, root, shape)`` from the complex eigenvalues of ``A``."""
-    eigenvalues, vectors = np.linalg.eig(mats.state)
+    eigenvalues, vectors = mats.modal_basis.eigenvalues, mats.modal_basis.vectors
     scale = np.max(np.abs(eigenvalues))
     oscillatory = eigenvalues.imag > 1e-9 * scale
     real = np.abs(eigenvalues.imag) <= 1e-9 * scale
@@ -150,8 +151,12 @@ def _assignment(cost: np.ndarray) -> np.ndarray:
     return np.array(best)
 
 
+@functools.lru_cache(maxsize=64)
 def modal_analysis(vehicle: Vehicle) -> ModalAnalysis:
     """Natural frequencies, damping ratios, shapes and nodes of the four modes.
+
+    Computed once per design (the result is read-only) and shared by every
+    screen and analysis that needs it.
 
     Parameters
     ----------

@@ -16,64 +16,111 @@ Forces are per wheel and dynamic (static preload excluded).
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 
 from .parameters import Vehicle
 
-__all__ = ["OUTPUT_NAMES", "QUANTITIES", "OutputMap", "output_map", "check_output", "check_quantity"]
+__all__ = ["Output", "OUTPUTS", "OUTPUT_NAMES", "QUANTITIES", "KINDS", "OutputMap", "output_map", "output", "offered", "unit", "check_output", "check_quantity"]
 
-#: Every output name, in display order.
-OUTPUT_NAMES = (
-    "body",
-    "pitch",
-    "front_body",
-    "rear_body",
-    "front_wheel",
-    "rear_wheel",
-    "front_road",
-    "rear_road",
-    "front_suspension_deflection",
-    "rear_suspension_deflection",
-    "front_tire_force",
-    "rear_tire_force",
-    "front_suspension_force",
-    "rear_suspension_force",
-)
+#: Kinds of output: what the value is physically.
+KINDS = ("displacement", "angle", "deflection", "force", "road")
 
 #: Quantities a kinematic output can be asked for; forces only take "displacement".
 QUANTITIES = ("displacement", "velocity", "acceleration")
 
-#: Forces: only their value ("displacement" quantity) is offered.
-FORCE_OUTPUTS = frozenset(name for name in OUTPUT_NAMES if name.endswith("_force"))
 
-#: Outputs that are the road input itself (velocity needs the road's slope).
-ROAD_OUTPUTS = frozenset({"front_road", "rear_road"})
+@dataclasses.dataclass(frozen=True)
+class Output:
+    """One output of the model.
 
-_BASE_UNITS = {"pitch": "rad"}
+    Attributes
+    ----------
+    name : str
+        The identifier passed to ``get`` (``"front_tire_force"``).
+    label : str
+        What a reader sees: the paper's symbol and words (``"F_T,rd front tyre force"``).
+    unit : str
+        SI unit of the value itself: ``"m"``, ``"rad"`` or ``"N"``.
+    kind : str
+        One of :data:`KINDS`.
+    equation : str
+        Where the paper defines it.
+    """
+
+    name: str
+    label: str
+    unit: str
+    kind: str
+    equation: str
+
+    @property
+    def is_force(self) -> bool:
+        """Forces offer only their value (quantity ``"displacement"``), no rates."""
+        return self.kind == "force"
+
+    def unit_of(self, quantity: str = "displacement") -> str:
+        """SI unit of the output's ``quantity``: ``"rad/s"`` for the pitch velocity."""
+        check_quantity(self.name, quantity)
+        return {"displacement": self.unit, "velocity": f"{self.unit}/s", "acceleration": f"{self.unit}/s^2"}[quantity]
+
+
+#: The one table of outputs, in display order. Every response, picker, legend
+#: and colour reads it.
+OUTPUTS = (
+    Output("body", "y_v body (CG)", "m", "displacement", "Fig. 1"),
+    Output("pitch", "θ pitch", "rad", "angle", "Fig. 1"),
+    Output("front_body", "y_sd front body", "m", "displacement", "eq. (1)"),
+    Output("rear_body", "y_st rear body", "m", "displacement", "eq. (2)"),
+    Output("front_wheel", "y_rd front wheel", "m", "displacement", "Fig. 1"),
+    Output("rear_wheel", "y_rt rear wheel", "m", "displacement", "Fig. 1"),
+    Output("front_road", "y_pd front road", "m", "road", "eq. (9)"),
+    Output("rear_road", "y_pt rear road", "m", "road", "eq. (9)"),
+    Output("front_suspension_deflection", "y_sd − y_rd front susp. defl.", "m", "deflection", "eq. (12)"),
+    Output("rear_suspension_deflection", "y_st − y_rt rear susp. defl.", "m", "deflection", "eq. (13)"),
+    Output("front_tire_force", "F_T,rd front tyre force", "N", "force", "eq. (10)"),
+    Output("rear_tire_force", "F_T,rt rear tyre force", "N", "force", "eq. (11)"),
+    Output("front_suspension_force", "F_T,sd front susp. force", "N", "force", "eq. (12)"),
+    Output("rear_suspension_force", "F_T,st rear susp. force", "N", "force", "eq. (13)"),
+)
+
+#: Every output name, in display order (the rows of :class:`OutputMap`).
+OUTPUT_NAMES = tuple(o.name for o in OUTPUTS)
+
+_BY_NAME = {o.name: o for o in OUTPUTS}
+
+
+def output(name: str) -> Output:
+    """The :class:`Output` called ``name``; ``ValueError`` naming the allowed ones otherwise."""
+    try:
+        return _BY_NAME[name]
+    except (KeyError, TypeError):
+        raise ValueError(f"unknown output {name!r}; allowed: {', '.join(OUTPUT_NAMES)}") from None
 
 
 def unit(name: str, quantity: str = "displacement") -> str:
     """SI unit of an output, e.g. ``unit("pitch", "velocity") == "rad/s"``."""
-    check_output(name)
-    check_quantity(name, quantity)
-    if name in FORCE_OUTPUTS:
-        return "N"
-    base = _BASE_UNITS.get(name, "m")
-    return {"displacement": base, "velocity": f"{base}/s", "acceleration": f"{base}/s^2"}[quantity]
+    return output(name).unit_of(quantity)
+
+
+def offered(quantity: str = "displacement") -> tuple[str, ...]:
+    """Names of the outputs offered for ``quantity`` (forces only as values), in table order."""
+    if quantity not in QUANTITIES:
+        raise ValueError(f"unknown quantity {quantity!r}; allowed: {', '.join(QUANTITIES)}")
+    return tuple(o.name for o in OUTPUTS if quantity == "displacement" or not o.is_force)
 
 
 def check_output(name: str) -> None:
     """Raise ``ValueError`` if ``name`` is not an output name."""
-    if name not in OUTPUT_NAMES:
-        raise ValueError(f"unknown output {name!r}; allowed: {', '.join(OUTPUT_NAMES)}")
+    output(name)
 
 
 def check_quantity(name: str, quantity: str) -> None:
     """Raise ``ValueError`` for an unknown quantity or a force asked for a rate."""
     if quantity not in QUANTITIES:
         raise ValueError(f"unknown quantity {quantity!r}; allowed: {', '.join(QUANTITIES)}")
-    if name in FORCE_OUTPUTS and quantity != "displacement":
+    if output(name).is_force and quantity != "displacement":
         raise ValueError(
             f"output {name!r} is a force: only quantity='displacement' (its value in N) "
             f"is offered, got {quantity!r}"
@@ -90,12 +137,27 @@ class OutputMap:
     road: np.ndarray
 
     def index(self, name: str) -> int:
+        """Row of output ``name``: its place in :data:`OUTPUTS`."""
         check_output(name)
-        return self.names.index(name)
+        return _ROW[name]
+
+    @functools.cached_property
+    def state_rows(self) -> np.ndarray:
+        """``[C_q, C_v]`` (n, 8): each output as a row over the state ``[q, q']``."""
+        return _readonly(np.hstack([self.position, self.velocity]))
 
 
+_ROW = {name: row for row, name in enumerate(OUTPUT_NAMES)}
+
+
+def _readonly(array: np.ndarray) -> np.ndarray:
+    array.setflags(write=False)
+    return array
+
+
+@functools.lru_cache(maxsize=64)
 def output_map(vehicle: Vehicle) -> OutputMap:
-    """The matrices of every output in :data:`OUTPUT_NAMES` for ``vehicle``."""
+    """The matrices of every output in :data:`OUTPUTS` for ``vehicle`` (built once per design)."""
     l_d, l_t = vehicle.front.cg_distance, vehicle.rear.cg_distance
     front_deflection = np.array([1.0, l_d, -1.0, 0.0])  # y_sd - y_rd, eq. (1)
     rear_deflection = np.array([1.0, -l_t, 0.0, -1.0])  # y_st - y_rt, eq. (2)
@@ -120,7 +182,7 @@ def output_map(vehicle: Vehicle) -> OutputMap:
         "front_suspension_force": (k_front * front_deflection, c_front * front_deflection, zero2),  # eq. (12)
         "rear_suspension_force": (k_rear * rear_deflection, c_rear * rear_deflection, zero2),  # eq. (13)
     }
-    columns = [np.array([row[i] for row in rows.values()], dtype=float) for i in range(3)]
-    for array in columns:
-        array.setflags(write=False)
-    return OutputMap(tuple(rows), *columns)
+    if tuple(rows) != OUTPUT_NAMES:  # pragma: no cover - a programming error caught by every test
+        raise AssertionError("output_map rows must follow OUTPUTS")
+    columns = [_readonly(np.array([row[i] for row in rows.values()], dtype=float)) for i in range(3)]
+    return OutputMap(OUTPUT_NAMES, *columns)

@@ -15,9 +15,9 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import math
-import numbers
 from typing import Any
+
+from .validation import non_negative, positive, whole_number
 
 __all__ = ["Axle", "Vehicle"]
 
@@ -25,35 +25,12 @@ __all__ = ["Axle", "Vehicle"]
 FORMAT = "vdm.vehicle/1"
 
 
-def _check_real(owner: str, name: str, value: Any) -> float:
-    """Return ``value`` as a float, or raise ``TypeError`` naming the field."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(
-            f"{owner}.{name} must be a real number, got {value!r} "
-            f"of type {type(value).__name__}"
-        )
-    number = float(value)
-    if not math.isfinite(number):
-        raise ValueError(f"{owner}.{name} must be finite, got {number!r}")
-    return number
-
-
 def _check_positive(owner: str, name: str, value: Any, unit: str) -> float:
-    number = _check_real(owner, name, value)
-    if number <= 0.0:
-        raise ValueError(
-            f"{owner}.{name} must be > 0 {unit}, got {number!r} {unit}"
-        )
-    return number
+    return positive(f"{owner}.{name}", value, unit)
 
 
 def _check_non_negative(owner: str, name: str, value: Any, unit: str) -> float:
-    number = _check_real(owner, name, value)
-    if number < 0.0:
-        raise ValueError(
-            f"{owner}.{name} must be >= 0 {unit}, got {number!r} {unit}"
-        )
-    return number
+    return non_negative(f"{owner}.{name}", value, unit)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -136,18 +113,8 @@ class Axle:
         object.__setattr__(
             self, "damping", _check_non_negative(owner, "damping", self.damping, "N s/m")
         )
-        wheels = self.wheels
-        if isinstance(wheels, bool) or not isinstance(wheels, numbers.Integral):
-            if not isinstance(wheels, bool) and isinstance(wheels, numbers.Real) and float(wheels).is_integer():
-                wheels = int(wheels)  # 2.0 from a JSON file or a slider is fine
-            else:
-                raise TypeError(
-                    f"Axle.wheels must be a positive integer, got {wheels!r} "
-                    f"of type {type(wheels).__name__}"
-                )
-        if wheels < 1:
-            raise ValueError(f"Axle.wheels must be a positive integer (>= 1), got {wheels!r}")
-        object.__setattr__(self, "wheels", int(wheels))
+        # 2.0 from a JSON file or a slider is fine; 2.5 is not
+        object.__setattr__(self, "wheels", whole_number("Axle.wheels", self.wheels, lower=1))
 
     # Per-axle (lumped) values used by the model: per-wheel value x wheels.
     @property

@@ -26,6 +26,10 @@ from typing import Callable
 
 import numpy as np
 
+from . import validation
+from .iri import MINIMUM_LENGTH as IRI_MINIMUM_LENGTH
+from .iri import iri
+
 __all__ = [
     "Road",
     "HarmonicRoad",
@@ -46,6 +50,7 @@ __all__ = [
     "from_csv",
     "MAX_PROFILE_POINTS",
     "MAX_HARMONICS",
+    "iri",
 ]
 
 #: Most harmonics a spectral road may have.
@@ -62,21 +67,15 @@ ISO8608_CLASSES = {c: 16e-6 * 4**i for i, c in enumerate("ABCDEFGH")}
 ISO8608_REFERENCE_WAVENUMBER = 0.1
 
 
-def _real(name: str, value, *, positive: bool = False, non_negative: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a real number, got {value!r}")
-    number = float(value)
-    if not math.isfinite(number):
-        raise ValueError(f"{name} must be finite, got {number!r}")
-    if positive and number <= 0:
-        raise ValueError(f"{name} must be > 0, got {number!r}")
-    if non_negative and number < 0:
-        raise ValueError(f"{name} must be >= 0, got {number!r}")
-    return number
+def _real(name: str, value, unit: str, *, positive: bool = False, non_negative: bool = False) -> float:
+    """A road parameter, checked by :func:`vdm.validation.real` (TypeError / ValueError naming it)."""
+    return validation.real(name, value, unit, lower=0.0 if (positive or non_negative) else None, lower_open=positive)
 
 
 def _harmonics(value) -> int:
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or not 1 <= value <= MAX_HARMONICS:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"harmonics must be an integer from 1 to {MAX_HARMONICS:,}, got {value!r} of type {type(value).__name__}")
+    if not 1 <= value <= MAX_HARMONICS:
         raise ValueError(f"harmonics must be an integer from 1 to {MAX_HARMONICS:,}, got {value!r}")
     return int(value)
 
@@ -106,6 +105,40 @@ class Road:
 
     def __call__(self, distance) -> np.ndarray:
         return self.elevation(np.asarray(distance, dtype=float))
+
+    def sample(self, start: float, step: float, count: int) -> np.ndarray:
+        """Elevation [m] at the evenly spaced distances ``start + j step`` [m], ``j < count``."""
+        return self(start + step * np.arange(count))
+
+    def iri(self, spacing: float = 0.05) -> float:
+        """International Roughness Index [m/km] over ``[0, length]`` sampled every ``spacing`` [m] (:func:`iri`).
+
+        Raises ``ValueError`` for a road shorter than 11.25 m (the golden car's start).
+        """
+        spacing = _real("spacing", spacing, "m", positive=True)
+        distance = np.arange(0.0, self.length, spacing)
+        if distance.size < 2:
+            raise ValueError(f"the road is {self.length:g} m long: the IRI needs at least {IRI_MINIMUM_LENGTH} m")
+        return iri(distance, self(distance))
+
+    def from_rest(self, distance) -> np.ndarray:
+        """Elevation [m] for a car that starts at rest at distance 0: level at ``road(0)`` before it.
+
+        A ride from rest (:func:`~vdm.simulate`, the animation of a transient)
+        puts the rear axle at ``-L``; the road there is taken level, so the car
+        starts in static equilibrium.
+        """
+        distance = np.asarray(distance, dtype=float)
+        heights = self(distance)
+        return np.where(distance < 0, float(self(np.array([0.0]))[0]), heights)
+
+    def sample_from_rest(self, start: float, step: float, count: int) -> np.ndarray:
+        """:meth:`from_rest` on the grid of :meth:`sample`."""
+        heights = self.sample(start, step, count)
+        before = start + step * np.arange(count) < 0
+        if before.any():
+            heights[before] = float(self(np.array([0.0]))[0])
+        return heights
 
     def elevation(self, distance: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError
@@ -152,6 +185,12 @@ class HarmonicRoad(Road):
             out[start:start + chunk] = np.cos(2 * np.pi * self.wavenumber * x + self.phase) @ self.amplitude
         return out.reshape(distance.shape)
 
+    def sample(self, start: float, step: float, count: int) -> np.ndarray:
+        """Elevation on an evenly spaced grid, by :func:`vdm.synthesis.uniform_sum` (same sum, fewer cosines)."""
+        from .synthesis import uniform_sum
+
+        return uniform_sum(2 * np.pi * self.wavenumber, self.amplitude * np.exp(1j * self.phase), start, step, count)
+
     @property
     def variance(self) -> float:
         """Variance of the profile over one period, ``sum A_k^2 / 2`` [m^2]."""
@@ -168,7 +207,7 @@ class SpectralRoad(HarmonicRoad):
     """
 
     def __init__(self, psd: Callable[[np.ndarray], np.ndarray], *, length, harmonics, seed, name, parameters):
-        length = _real("length", length, positive=True)
+        length = _real("length", length, "m", positive=True)
         harmonics = _harmonics(harmonics)
         if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
             raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
@@ -216,8 +255,8 @@ def gillespie(roughness: float = 3.8e-6, cutoff: float = 0.164, length: float = 
     seed : int
         Seed of the random phases, >= 0.
     """
-    roughness = _real("roughness", roughness, positive=True)
-    cutoff = _real("cutoff", cutoff, positive=True)
+    roughness = _real("roughness", roughness, "m", positive=True)
+    cutoff = _real("cutoff", cutoff, "cycles/m", positive=True)
     parameters = dict(roughness=roughness, cutoff=cutoff, length=length, harmonics=harmonics, seed=seed)
     return SpectralRoad(
         lambda n: gillespie_psd(n, roughness, cutoff),
@@ -254,7 +293,7 @@ def iso8608(road_class: str = "C", length: float = 100.0, harmonics: int = 50, s
         level = ISO8608_CLASSES[road_class]
         label = f"ISO 8608 class {road_class}"
     else:
-        level = _real("gd_n0", gd_n0, positive=True)
+        level = _real("gd_n0", gd_n0, "m^3", positive=True)
         road_class = "custom"
         label = f"ISO 8608 Gd(n0)={level:.3g} m^3"
     return SpectralRoad(
@@ -273,9 +312,9 @@ def sine(amplitude: float = 0.01, wavelength: float = 5.0, length: float = 100.0
     ``length`` [m] is the track shown and travelled by default; it is rounded
     to whole wavelengths so the profile is periodic over it.
     """
-    amplitude = _real("amplitude", amplitude, non_negative=True)
-    wavelength = _real("wavelength", wavelength, positive=True)
-    length = _real("length", length, positive=True)
+    amplitude = _real("amplitude", amplitude, "m", non_negative=True)
+    wavelength = _real("wavelength", wavelength, "m", positive=True)
+    length = _real("length", length, "m", positive=True)
     periods = max(1, round(length / wavelength))
     return HarmonicRoad(
         [1.0 / wavelength], [amplitude], [-np.pi / 2],  # cos(t - pi/2) = sin(t)
@@ -310,9 +349,9 @@ def bump(height: float = 0.05, length: float = 0.5, start: float = 5.0, shape: s
     ``shape="half_sine"``: ``h sin(pi s / L)``; ``shape="cosine"``: ``h (1 - cos(2 pi s / L)) / 2``,
     with ``s = x - start`` in ``[0, L]``; level elsewhere.
     """
-    height = _real("height", height, positive=True)
-    length = _real("length", length, positive=True)
-    start = _real("start", start, non_negative=True)
+    height = _real("height", height, "m", positive=True)
+    length = _real("length", length, "m", positive=True)
+    start = _real("start", start, "m", non_negative=True)
     if shape not in ("half_sine", "cosine"):
         raise ValueError(f"shape must be 'half_sine' or 'cosine', got {shape!r}")
 
@@ -336,7 +375,7 @@ def pothole(depth: float = 0.05, length: float = 0.6, start: float = 5.0) -> Eve
     tyre is a point contact in this model, so it follows the dip fully
     (a real tyre bridges a short hole).
     """
-    depth = _real("depth", depth, positive=True)
+    depth = _real("depth", depth, "m", positive=True)
     inverted = bump(depth, length, start, shape="cosine")
     return EventRoad(
         f"pothole {1000 * depth:.3g} mm x {inverted.parameters['length']:.3g} m",
@@ -347,8 +386,8 @@ def pothole(depth: float = 0.05, length: float = 0.6, start: float = 5.0) -> Eve
 
 def step(height: float = 0.02, start: float = 5.0) -> EventRoad:
     """A step of ``height`` [m] (negative: a step down) at ``start`` [m]: ``z = h`` for ``x >= start``."""
-    height = _real("height", height)
-    start = _real("start", start, non_negative=True)
+    height = _real("height", height, "m")
+    start = _real("start", start, "m", non_negative=True)
     if height == 0:
         raise ValueError("height must be non-zero, got 0.0")
     return EventRoad(
@@ -360,9 +399,9 @@ def step(height: float = 0.02, start: float = 5.0) -> EventRoad:
 
 def ramp(height: float = 0.05, length: float = 2.0, start: float = 5.0) -> EventRoad:
     """A linear ramp rising ``height`` [m] over ``length`` [m] from ``start`` [m], level after."""
-    height = _real("height", height)
-    length = _real("length", length, positive=True)
-    start = _real("start", start, non_negative=True)
+    height = _real("height", height, "m")
+    length = _real("length", length, "m", positive=True)
+    start = _real("start", start, "m", non_negative=True)
     return EventRoad(
         f"ramp {1000 * height:.3g} mm over {length:.3g} m",
         dict(kind="ramp", height=height, length=length, start=start),

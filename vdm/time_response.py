@@ -20,17 +20,18 @@ import dataclasses
 import math
 
 import numpy as np
-import scipy.linalg
 
-from .frequency import check_speed, coordinate_transfer, excitation_vector
-from .model import matrices
+from .frequency import excitation_vector
+from .discrete import discretise_foh, propagate, propagate_modes
+from .model import coordinate_transfer, matrices
 from .modes import modal_analysis
-from .outputs import OUTPUT_NAMES, QUANTITIES, FORCE_OUTPUTS, OutputMap, check_output, check_quantity, output_map
+from .synthesis import uniform_sum
+from .outputs import OutputMap, check_output, check_quantity, offered, output_map
 from .parameters import Vehicle
 from .roads import HarmonicRoad, Road
-from .validation import positive
+from .validation import check_speed, positive
 
-__all__ = ["TimeResponse", "OutputStatistics", "steady_state_response", "simulate", "MAX_SAMPLES"]
+__all__ = ["TimeResponse", "OutputStatistics", "steady_state_response", "simulate", "road_inputs", "MAX_SAMPLES"]
 
 #: Largest time grid accepted, to keep memory bounded (~300 MB of state at this size).
 MAX_SAMPLES = 2_000_000
@@ -104,10 +105,7 @@ class TimeResponse:
 
     def summary(self, quantity: str = "displacement") -> dict[str, OutputStatistics]:
         """RMS and peak of every output offered for ``quantity``."""
-        if quantity not in QUANTITIES:
-            check_quantity("body", quantity)
-        names = [n for n in OUTPUT_NAMES if quantity == "displacement" or n not in FORCE_OUTPUTS]
-        return {name: self.statistics(name, quantity) for name in names}
+        return {name: self.statistics(name, quantity) for name in offered(quantity)}
 
     def statistics(self, name: str, quantity: str = "displacement") -> OutputStatistics:
         """RMS and peak of one output (see :meth:`get`)."""
@@ -182,22 +180,20 @@ def steady_state_response(vehicle: Vehicle, road: HarmonicRoad, speed: float, du
         sample_rate = DEFAULT_SAMPLES_PER_PERIOD * fastest
     else:
         _check_rate(positive("sample_rate", sample_rate, "Hz"), fastest, "sample_rate")
-    time = _time_grid(duration, 1.0 / sample_rate)
+    step = 1.0 / sample_rate
+    time = _time_grid(duration, step)
 
     omega = 2 * np.pi * road.wavenumber * speed
     front = road.amplitude * np.exp(1j * road.phase)
-    inputs = front[:, None] * excitation_vector("road", omega, vehicle.wheelbase, speed)  # eq. (9)
-    coordinates = np.einsum("kij,kj->ki", coordinate_transfer(vehicle, omega), inputs)
-    amplitudes = {}
-    for name, base in (("q", coordinates), ("u", inputs)):
-        amplitudes[name], amplitudes[f"{name}_dot"], amplitudes[f"{name}_ddot"] = base, 1j * omega[:, None] * base, -(omega**2)[:, None] * base
-    signals = {name: np.empty((time.size, a.shape[1])) for name, a in amplitudes.items()}
-    chunk = max(1, 2_000_000 // omega.size)
-    for start in range(0, time.size, chunk):
-        phasor = np.exp(1j * np.outer(time[start:start + chunk], omega))
-        for name, a in amplitudes.items():
-            signals[name][start:start + chunk] = (phasor @ a).real
-    return TimeResponse("steady_state", _ro(time), _ro(speed * time), speed, road.name, _readonly(signals), output_map(vehicle))
+    inputs = front[:, None] * excitation_vector("road", omega, vehicle.wheelbase, speed)  # eq. (9), (K, 2)
+    coordinates = np.einsum("kij,kj->ki", coordinate_transfer(matrices(vehicle), omega), inputs)  # (K, 4)
+    # amplitudes of q, q', q'' and u, u', u'': the j-th derivative multiplies by (i omega)^j
+    columns = [base * (1j * omega[:, None]) ** order for base in (coordinates, inputs) for order in range(3)]
+    signals = uniform_sum(omega, np.hstack(columns), 0.0, step, time.size)
+    names, widths = ("q", "q_dot", "q_ddot", "u", "u_dot", "u_ddot"), (4, 4, 4, 2, 2, 2)
+    edges = np.cumsum((0,) + widths)
+    parts = {name: np.ascontiguousarray(signals[:, lo:hi]) for name, lo, hi in zip(names, edges[:-1], edges[1:])}
+    return TimeResponse("steady_state", _ro(time), _ro(speed * time), speed, road.name, _readonly(parts), output_map(vehicle))
 
 
 def _ro(array: np.ndarray) -> np.ndarray:
@@ -205,61 +201,21 @@ def _ro(array: np.ndarray) -> np.ndarray:
     return array
 
 
-def discretise_foh(state: np.ndarray, state_input: np.ndarray, step: float):
-    """Exact first-order-hold discretisation of ``x' = A x + B u`` over ``step`` [s].
-
-    Exponentiates ``[[A h, B h, 0], [0, 0, I], [0, 0, 0]]`` (time scaled by the
-    step ``h``, the input ramping from ``u_k`` to ``u_{k+1}``) to get ``Phi``,
-    ``G1``, ``G2`` with ``x_{k+1} = Phi x_k + G1 u_k + G2 (u_{k+1} - u_k)``.
-    """
-    n, m = state_input.shape
-    block = np.zeros((n + 2 * m, n + 2 * m))
-    block[:n, :n] = state * step
-    block[:n, n:n + m] = state_input * step
-    block[n:n + m, n + m:] = np.eye(m)
-    exponential = scipy.linalg.expm(block)
-    return exponential[:n, :n], exponential[:n, n:n + m], exponential[:n, n + m:]
-
-
-def propagate(transition: np.ndarray, forcing: np.ndarray, initial: np.ndarray) -> np.ndarray:
-    """States of ``x_{k+1} = Phi x_k + w_k`` from ``x_0``, vectorised over time.
-
-    Diagonalises ``Phi = V diag(mu) V^-1`` and runs each modal recursion
-    ``z_{k+1} = mu z_k + g_k`` with :func:`scipy.signal.lfilter` (one call per
-    mode, no Python loop over time). Falls back to a plain loop if ``V`` is
-    ill-conditioned (a nearly defective, critically damped system).
-    """
-    import scipy.signal  # deferred: scipy.signal costs 76 MB per kernel and the first screen does not need it
-
-    mu, vectors = np.linalg.eig(transition)
-    states = np.empty((forcing.shape[0] + 1, initial.size))
-    states[0] = initial
-    if np.linalg.cond(vectors) < 1e8:
-        modal_forcing = np.linalg.solve(vectors, forcing.T.astype(complex)).T
-        modal_initial = np.linalg.solve(vectors, initial.astype(complex))
-        modal = np.empty((forcing.shape[0], initial.size), dtype=complex)
-        for j in range(initial.size):
-            modal[:, j], _ = scipy.signal.lfilter([1.0], [1.0, -mu[j]], modal_forcing[:, j], zi=[mu[j] * modal_initial[j]])
-        states[1:] = (modal @ vectors.T).real
-    else:  # pragma: no cover - rare: defective transition matrix
-        for k in range(forcing.shape[0]):
-            states[k + 1] = transition @ states[k] + forcing[k]
-    return states
-
-
 def road_inputs(road: Road, vehicle: Vehicle, speed: float, time: np.ndarray) -> np.ndarray:
     """Road elevation under the front and rear tyre, shape (n, 2) [m].
 
-    The front tyre is at ``V t``, the rear at ``V t - L``; before distance 0 the
-    road is level at ``road(0)`` (the car starts at rest there).
+    The front tyre is at ``V t``, the rear at ``V t - L`` (eq. 9); before
+    distance 0 the road is level at ``road(0)`` (the car starts at rest
+    there, :meth:`~vdm.roads.Road.from_rest`).
     """
-    front_position = speed * time
-    rear_position = front_position - vehicle.wheelbase
-    start = float(road(np.array([0.0]))[0])
-    rear = np.full(time.shape, start)
-    on_road = rear_position >= 0
-    rear[on_road] = road(rear_position[on_road])
-    return np.column_stack([road(front_position), rear])
+    front_position = speed * np.asarray(time, dtype=float)
+    return np.column_stack([road.from_rest(front_position), road.from_rest(front_position - vehicle.wheelbase)])
+
+
+def _road_inputs_on_grid(road: Road, vehicle: Vehicle, speed: float, step: float, count: int) -> np.ndarray:
+    """:func:`road_inputs` at ``t_j = j step``: the same values, by :meth:`~vdm.roads.Road.sample_from_rest`."""
+    spacing = speed * step
+    return np.column_stack([road.sample_from_rest(0.0, spacing, count), road.sample_from_rest(-vehicle.wheelbase, spacing, count)])
 
 
 def simulate(vehicle: Vehicle, road: Road, speed: float, duration: float, dt: float | None = None) -> TimeResponse:
@@ -269,8 +225,9 @@ def simulate(vehicle: Vehicle, road: Road, speed: float, duration: float, dt: fl
     level at ``road(0)``, and the vehicle at rest in static equilibrium there
     (every displacement equal to ``road(0)``, pitch 0). The state-space model
     is discretised exactly for an input linear between samples
-    (:func:`discretise_foh`) and propagated (:func:`propagate`). Road
-    velocity and acceleration are finite differences of the sampled input.
+    (:func:`discretise_foh`) and propagated (:func:`propagate`, in the modes
+    of ``A``: ``exp(A h) = V diag(exp(lambda h)) V^-1``). Road velocity and
+    acceleration are finite differences of the sampled input.
 
     Parameters
     ----------
@@ -294,14 +251,16 @@ def simulate(vehicle: Vehicle, road: Road, speed: float, duration: float, dt: fl
     else:
         _check_rate(1.0 / positive("dt", dt, "s"), fastest, "the sample rate 1/dt =")
     time = _time_grid(duration, dt)
-    u = road_inputs(road, vehicle, speed, time)
+    u = _road_inputs_on_grid(road, vehicle, speed, dt, time.size)
 
     mats = matrices(vehicle)
     initial_coordinates = np.linalg.solve(mats.stiffness, mats.input_stiffness @ u[0])
     initial = np.concatenate([initial_coordinates, np.zeros(4)])
-    transition, g1, g2 = discretise_foh(mats.state, mats.input, dt)
-    forcing = u[:-1] @ (g1 - g2).T + u[1:] @ g2.T
-    states = propagate(transition, forcing, initial)
+    if mats.modal_basis.usable:
+        states = propagate_modes(mats.modal_basis, u, dt, initial)
+    else:  # a nearly defective system: the matrix exponential of the whole state
+        transition, g1, g2 = discretise_foh(mats.state, mats.input, dt)
+        states = propagate(transition, u[:-1] @ (g1 - g2).T + u[1:] @ g2.T, initial)
 
     # static equilibrium on a level road at 0 is the origin: q itself is the displacement
     accelerations = (states @ mats.state.T + u @ mats.input.T)[:, 4:]

@@ -12,12 +12,11 @@ import html
 import ipywidgets as w
 import plotly.graph_objects as go
 
-from ..frequency import check_speed
-from ..outputs import FORCE_OUTPUTS, OUTPUT_NAMES, unit
+from ..outputs import OUTPUT_NAMES, output, unit
 from ..plots import frequency_response, time_response
 from ..plots.responses import frequency_series, time_series
-from ..plots.theme import OUTPUT_LABELS
-from ..validation import positive
+from ..plots.theme import output_label
+from ..validation import check_speed, positive
 from .screen import Screen
 from .widgets import NumberControl, SharedFigure
 
@@ -39,7 +38,7 @@ def speed_control(session) -> NumberControl:
 
 
 def _output_picker(default, options=OUTPUT_NAMES, rows=8):
-    return w.SelectMultiple(options=[(OUTPUT_LABELS[n], n) for n in options], value=tuple(default), rows=rows, description="outputs", layout=w.Layout(width="360px"))
+    return w.SelectMultiple(options=[(output_label(n), n) for n in options], value=tuple(default), rows=rows, description="outputs", layout=w.Layout(width="360px"))
 
 
 class ResponseScreen(Screen):
@@ -108,13 +107,13 @@ def stats_html(response, outputs, quantity, baseline=None) -> str:
 
     rows = []
     for name in outputs:
-        q = "displacement" if name in FORCE_OUTPUTS else quantity
+        q = "displacement" if output(name).is_force else quantity
         stats = response.statistics(name, q)
         extra = ""
         if baseline is not None:
             base = baseline.statistics(name, q)
             extra = f"<td>{base.rms:.4g}</td><td>{base.peak:.4g}</td>"
-        rows.append(f"<tr><td>{html.escape(OUTPUT_LABELS[name])}</td><td>{stats.rms:.4g}</td><td>{stats.peak:.4g}</td>{extra}<td>{unit(name, q)}</td></tr>")
+        rows.append(f"<tr><td>{html.escape(output_label(name))}</td><td>{stats.rms:.4g}</td><td>{stats.peak:.4g}</td>{extra}<td>{unit(name, q)}</td></tr>")
     kind = "steady state" if response.kind == "steady_state" else "transient from rest"
     head = "<th>baseline RMS</th><th>baseline peak</th>" if baseline is not None else ""
     return (
@@ -159,7 +158,7 @@ class FrequencyScreen(ResponseScreen):
 
     def render(self) -> None:
         session = self.session
-        outputs = [n for n in self.outputs.value if not (n in FORCE_OUTPUTS and self.quantity.value != "displacement")] or ["body"]
+        outputs = [n for n in self.outputs.value if not (output(n).is_force and self.quantity.value != "displacement")] or ["body"]
         frf = session.frequency_response(self.excitation.value, self.max_frequency.si_value())
         modes = session.modes()
         baseline = session.frequency_response(self.excitation.value, self.max_frequency.si_value(), session.baseline) if session.baseline is not None else None
@@ -170,7 +169,7 @@ class FrequencyScreen(ResponseScreen):
         rows = []
         for name in outputs:
             peaks = ", ".join(f"{p:.2f}" for p in frf.peaks(name, self.quantity.value)) or "none"
-            rows.append(f"{html.escape(OUTPUT_LABELS[name])}: {peaks}")
+            rows.append(f"{html.escape(output_label(name))}: {peaks}")
         dropped = [n for n in self.outputs.value if n not in outputs]
         note = f"<br><small>forces are shown only for quantity 'displacement' (their value): {', '.join(dropped)} left out</small>" if dropped else ""
         listing = ", ".join(f"{f:.2f}" for f in modes.natural_frequency_hz)

@@ -73,39 +73,30 @@ class RideScreen(ResponseScreen):
 
 def numbers_html(vehicle, response, travel, baseline=None, baseline_response=None) -> str:
     """Comfort, road holding and working space with their ISO band / verdict (and the baseline's)."""
-
-    def measures(car, result):
-        a_w = ride.weighted_rms(result, car)
-        a_cg = ride.weighted_rms(result, car, position=0.0)
-        holding = ride.road_holding(result, car)
-        space = ride.working_space(result, travel)
-        return a_w, a_cg, holding, space
-
     rows = []
     for label, car, result in (("this design", vehicle, response), ("baseline", baseline, baseline_response)):
         if car is None:
             continue
-        a_w, a_cg, holding, space = measures(car, result)
-        reactions = " / ".join(ride.comfort_reactions(a_w))
+        a_w, a_cg = ride.weighted_rms(result, car), ride.weighted_rms(result, car, position=0.0)
+        holding, space = ride.road_holding(result, car), ride.working_space(result, travel)
         rows.append(
             f"<tr><th colspan=3 style='text-align:left'>{label}</th></tr>"
-            f"<tr><td>comfort a<sub>w</sub> (Wk) at the driver's seat</td><td>{a_w:.3f} m/s²</td><td>{html.escape(reactions)} (ISO 2631-1 Annex C)</td></tr>"
+            f"<tr><td>comfort a<sub>w</sub> (Wk) at the driver's seat</td><td>{a_w:.3f} m/s²</td><td>{html.escape(' / '.join(ride.comfort_reactions(a_w)))} (ISO 2631-1 Annex C)</td></tr>"
             f"<tr><td>comfort a<sub>w</sub> (Wk) at the CG</td><td>{a_cg:.3f} m/s²</td><td>{html.escape(' / '.join(ride.comfort_reactions(a_cg)))}</td></tr>"
         )
-        for side in ("front", "rear"):
-            h, s = holding[side], space[side]
-            verdict = "fits" if s["meets"] else "exceeds the travel"
+        for side, h, s in (("front", holding.front, space.front), ("rear", holding.rear, space.rear)):
+            verdict = "fits" if s.meets else "exceeds the travel"
             rows.append(
-                f"<tr><td>{side} tyre load RMS / static</td><td>{h['ratio']:.3f}</td><td>lift-off probability {100 * h['lift_off_probability']:.2g} % (Gaussian)</td></tr>"
-                f"<tr><td>{side} suspension 3σ deflection</td><td>{1000 * s['three_sigma']:.0f} mm</td><td>{verdict}: {1000 * s['travel']:.0f} mm available</td></tr>"
+                f"<tr><td>{side} tyre load RMS / static</td><td>{h.ratio:.3f}</td><td>lift-off probability {100 * h.lift_off_probability:.2g} % (Gaussian)</td></tr>"
+                f"<tr><td>{side} suspension 3σ deflection</td><td>{1000 * s.three_sigma:.0f} mm</td><td>{verdict}: {1000 * s.travel:.0f} mm available</td></tr>"
             )
     return "<table class='vdm-stats' style='font-size:13px'>" + "".join(rows) + "</table>"
 
 
-def checks_html(checks: dict) -> str:
+def checks_html(checks: ride.FlatRide) -> str:
     """Olley's flat-ride checks (Gillespie ch. 5) with their rule and verdict."""
     rows = "".join(
-        f"<tr><td>{html.escape(name.replace('_', ' '))}</td><td>{float(c['value']):.3f}</td><td>{'✓' if c['meets'] else '✗'}</td><td><small>{html.escape(c['rule'])}</small></td></tr>"
-        for name, c in checks.items()
+        f"<tr><td>{html.escape(c.label)}</td><td>{c.value:.3f}{'' if c.unit == '-' else ' ' + c.unit}</td><td>{'✓' if c.meets else '✗'}</td><td><small>{html.escape(c.rule)}</small></td></tr>"
+        for c in checks.checks
     )
     return "<table class='vdm-stats' style='font-size:13px'><tr><th colspan=4 style='text-align:left'>Flat-ride checks (Olley, after Gillespie ch. 5)</th></tr>" + rows + "</table>"

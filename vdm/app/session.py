@@ -24,9 +24,10 @@ from ..time_response import TimeResponse, simulate, steady_state_response
 #: Frequency grid of the frequency-response screen: points per curve.
 FREQUENCY_POINTS = 1200
 
-#: Spring and damper scales of the Ride quality screen's trade-off map (25 x 25 designs).
-SWEEP_SPRINGS = np.geomspace(0.5, 2.0, 25)
-SWEEP_DAMPERS = np.geomspace(0.5, 4.0, 25)
+#: Spring and damper scales of the Ride quality screen's trade-off map (40 x 40 designs: the sweep
+#: takes 90 ms, less than the 125 ms 25 x 25 took before it was rewritten; benchmarks/ride_sweep.py).
+SWEEP_SPRINGS = np.geomspace(0.5, 2.0, 40)
+SWEEP_DAMPERS = np.geomspace(0.5, 4.0, 40)
 
 #: Default speed: 72 km/h [m/s].
 DEFAULT_SPEED = 20.0

@@ -5,9 +5,8 @@ from __future__ import annotations
 import html
 
 import ipywidgets as w
-import numpy as np
 
-from .. import ride, roads
+from .. import roads
 from ..plots import profile, psd
 from ..roads import Road, SpectralRoad
 from .screen import Screen
@@ -74,14 +73,6 @@ def road_from_spec(spec: dict) -> Road:
     if kind == "bump":
         return roads.bump(shape=spec.get("shape", "half_sine"), **values)
     return getattr(roads, kind)(**values)
-
-
-def road_iri(road) -> float | None:
-    """IRI [m/km] of the road over ``[0, length]`` sampled every 50 mm; None if shorter than 11.25 m."""
-    if road.length < ride.IRI_INITIALISATION + ride.IRI_BASE:
-        return None
-    distance = np.arange(0.0, road.length, 0.05)
-    return ride.iri(distance, road(distance))
 
 
 class TrackScreen(Screen):
@@ -204,9 +195,12 @@ class TrackScreen(Screen):
         description = f"<b>{html.escape(road.name)}</b>"
         if isinstance(road, SpectralRoad):
             description += f" — RMS elevation {1000 * road.variance ** 0.5:.1f} mm over one period of {road.length:g} m"
-        self.roughness = road_iri(road)
-        if self.roughness is not None:
+        try:
+            self.roughness = road.iri()
             description += f" — IRI {self.roughness:.2f} m/km (ASTM E1926 golden car over 0 to {road.length:g} m)"
+        except ValueError as why:  # too short for the golden car: say so instead of a number
+            self.roughness = None
+            description += f" — no IRI: {html.escape(str(why))}"
         self.summary.value = description
         show_figure(self.profile, profile(road, height=280))
         if isinstance(road, SpectralRoad):

@@ -127,13 +127,11 @@ def drive(
     u = np.column_stack([np.interp(times, response.time, response.coordinates["u"][:, i]) for i in range(2)])
     l_d, l_t = vehicle.front.cg_distance, vehicle.rear.cg_distance
     window = np.linspace(-l_t - BODY_OVERHANG - 2.0, l_d + BODY_OVERHANG + 2.0, _ROAD_POINTS)
-    level_before_start = response.kind == "transient"
-    start_height = float(road(np.array([0.0]))[0])
+    from_rest = response.kind == "transient"  # the transient starts at rest on a level road (Road.from_rest)
 
     def road_heights(k: int) -> np.ndarray:
         positions = response.speed * times[k] - l_d + window  # road under each x of the window
-        heights = road(positions)
-        return np.where(positions < 0, start_height, heights) if level_before_start else heights
+        return road.from_rest(positions) if from_rest else road(positions)
 
     frames = []
     for k in range(count):

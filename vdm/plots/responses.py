@@ -9,9 +9,9 @@ import plotly.graph_objects as go
 from plotly.subplots import make_subplots
 
 from ..frequency import FrequencyResponse
-from ..outputs import unit
+from ..outputs import output, unit
 from ..time_response import TimeResponse
-from .theme import BASELINE_OPACITY, OUTPUT_COLOURS, OUTPUT_LABELS, apply_theme
+from .theme import BASELINE_OPACITY, OUTPUT_COLOURS, apply_theme, output_label
 
 _QUANTITY_WORD = {"displacement": "", "velocity": " velocity", "acceleration": " acceleration"}
 
@@ -33,15 +33,8 @@ def frequency_series(frf: FrequencyResponse, outputs: Sequence[str], *, quantity
         if response is None:
             continue
         for name in outputs:
-            value = response.get(name, quantity)
-            magnitude = np.abs(value)
-            if db:  # an exact zero (pitch at 0 Hz in phase) has no dB value: a gap, not -6000 dB
-                with np.errstate(divide="ignore"):
-                    amplitude = np.where(magnitude > 0, 20 * np.log10(magnitude), np.nan)
-            else:
-                amplitude = magnitude
-            series.append((response.frequency_hz, amplitude))
-            series.append((response.frequency_hz, np.degrees(np.unwrap(np.angle(value)))))
+            series.append((response.frequency_hz, response.amplitude(name, quantity, db=db)))
+            series.append((response.frequency_hz, response.phase_deg(name, quantity)))
     return series
 
 
@@ -84,7 +77,7 @@ def frequency_response(
         for name in outputs:
             gain_unit = "dB" if db else _gain_unit(name, quantity)
             style = dict(color=OUTPUT_COLOURS[name], width=1.5 if faint else 2, dash="dot" if faint else "solid")
-            label = OUTPUT_LABELS[name] + _QUANTITY_WORD[quantity] + (" (baseline)" if faint else "")
+            label = output_label(name) + _QUANTITY_WORD[quantity] + (" (baseline)" if faint else "")
             common = dict(legendgroup=name + str(faint), opacity=BASELINE_OPACITY if faint else 1.0, line=style)
             (x, amplitude), (_, phase) = next(series), next(series)
             figure.add_trace(go.Scatter(x=x, y=amplitude, name=label, hovertemplate=f"%{{x:.3f}} Hz<br>%{{y:.4g}} {gain_unit}<extra>{label}</extra>", **common), row=1, col=1)
@@ -108,9 +101,9 @@ def frequency_response(
 
 
 def _row_of(name: str) -> str:
-    if name.endswith("_force"):
-        return "force"
-    return "angle" if name == "pitch" else "linear"
+    """The subplot row of an output: forces, angles, or everything in metres."""
+    kind = output(name).kind
+    return kind if kind in ("force", "angle") else "linear"
 
 
 def time_series(response: TimeResponse, outputs: Sequence[str], *, quantity: str = "displacement", against: str = "time", baseline: TimeResponse | None = None) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -125,7 +118,7 @@ def time_series(response: TimeResponse, outputs: Sequence[str], *, quantity: str
             continue
         x = result.time if against == "time" else result.distance
         for name in outputs:
-            q = "displacement" if name.endswith("_force") else quantity
+            q = "displacement" if output(name).is_force else quantity
             factor = 1000.0 if unit(name, q) in ("m", "rad") else 1.0
             series.append((x, factor * result.get(name, q)))
     return series
@@ -167,10 +160,10 @@ def time_response(
         if result is None:
             continue
         for name in outputs:
-            q = "displacement" if name.endswith("_force") else quantity
+            q = "displacement" if output(name).is_force else quantity
             base_unit = unit(name, q)
             shown_unit = {"m": "mm", "rad": "mrad"}.get(base_unit, base_unit)
-            label = OUTPUT_LABELS[name] + ("" if name.endswith("_force") else _QUANTITY_WORD[q]) + (" (baseline)" if faint else "")
+            label = output_label(name) + _QUANTITY_WORD[q] + (" (baseline)" if faint else "")
             x, y = next(series)
             figure.add_trace(
                 go.Scatter(

@@ -7,8 +7,8 @@ import plotly.graph_objects as go
 from plotly.subplots import make_subplots
 
 from ..parameters import Vehicle
-from ..ride import DEFAULT_SEAT_BEHIND_FRONT_AXLE, RandomResponse, Sweep, weighting
-from .theme import BASELINE_OPACITY, OUTPUT_COLOURS, apply_theme
+from ..ride import RandomResponse, RideMeasures, Sweep, seat_position, weighting
+from .theme import BASELINE_OPACITY, OUTPUT_COLOURS, apply_theme, output_label
 
 
 def ride_psd(response: RandomResponse, vehicle: Vehicle, *, baseline: RandomResponse | None = None, baseline_vehicle: Vehicle | None = None, height: int = 620) -> go.Figure:
@@ -21,7 +21,7 @@ def ride_psd(response: RandomResponse, vehicle: Vehicle, *, baseline: RandomResp
         if result is None:
             continue
         f = result.frequency_hz
-        seat = car.front.cg_distance - DEFAULT_SEAT_BEHIND_FRONT_AXLE
+        seat = seat_position(car)
         suffix = " (baseline)" if faint else ""
         style = dict(opacity=BASELINE_OPACITY if faint else 1.0)
         dash = "dot" if faint else "solid"
@@ -29,7 +29,7 @@ def ride_psd(response: RandomResponse, vehicle: Vehicle, *, baseline: RandomResp
         figure.add_trace(go.Scatter(x=f, y=weighted, name="seat acceleration, Wk-weighted" + suffix, line=dict(color="#1f77b4", dash=dash), hovertemplate="%{x:.2f} Hz<br>%{y:.3g} (m/s²)²/Hz<extra></extra>", **style), row=1, col=1)
         for row, names, unit in ((2, ("front_tire_force", "rear_tire_force"), "N²/Hz"), (3, ("front_suspension_deflection", "rear_suspension_deflection"), "m²/Hz")):
             for name in names:
-                figure.add_trace(go.Scatter(x=f, y=result.psd(name), name=name.replace("_", " ") + suffix, line=dict(color=OUTPUT_COLOURS[name], dash=dash), hovertemplate=f"%{{x:.2f}} Hz<br>%{{y:.3g}} {unit}<extra></extra>", **style), row=row, col=1)
+                figure.add_trace(go.Scatter(x=f, y=result.psd(name), name=output_label(name) + suffix, line=dict(color=OUTPUT_COLOURS[name], dash=dash), hovertemplate=f"%{{x:.2f}} Hz<br>%{{y:.3g}} {unit}<extra></extra>", **style), row=row, col=1)
     figure.update_xaxes(type="log")
     figure.update_xaxes(title_text="frequency [Hz]", row=3, col=1)
     for row, title in ((1, "a_w PSD [(m/s²)²/Hz]"), (2, "tyre force PSD [N²/Hz]"), (3, "susp. defl. PSD [m²/Hz]")):
@@ -37,15 +37,15 @@ def ride_psd(response: RandomResponse, vehicle: Vehicle, *, baseline: RandomResp
     return apply_theme(figure, height=height)
 
 
-def trade_off(sweep: Sweep, *, current: tuple[float, float, float] | None = None, baseline: tuple[float, float, float] | None = None, height: int = 520) -> go.Figure:
+def trade_off(sweep: Sweep, *, current: RideMeasures | None = None, baseline: RideMeasures | None = None, height: int = 520) -> go.Figure:
     """Comfort against road holding over a spring x damper sweep, working space as colour.
 
     Parameters
     ----------
     sweep : Sweep
         From :func:`vdm.ride.sweep`; trace 0 holds its points in ``(i, j)`` row-major order.
-    current, baseline : (comfort, road holding, working space), optional
-        The current and pinned designs, marked.
+    current, baseline : RideMeasures, optional
+        The current and pinned designs (:func:`vdm.ride.measures`), marked.
     """
     springs, dampers = np.meshgrid(sweep.spring_scale, sweep.damping_scale, indexing="ij")
     figure = go.Figure(go.Scatter(
@@ -56,7 +56,7 @@ def trade_off(sweep: Sweep, *, current: tuple[float, float, float] | None = None
     ))
     for point, name, symbol, colour in ((baseline, "baseline", "diamond-open", "#555"), (current, "current design", "star", "#d62728")):
         if point is not None:
-            figure.add_trace(go.Scatter(x=[point[0]], y=[point[1]], mode="markers", name=name, marker=dict(symbol=symbol, size=16, color=colour, line=dict(width=2, color=colour)), hovertemplate=f"{name}<br>a_w %{{x:.3f}} m/s²<br>%{{y:.3f}}<extra></extra>"))
+            figure.add_trace(go.Scatter(x=[point.comfort], y=[point.road_holding], mode="markers", name=name, marker=dict(symbol=symbol, size=16, color=colour, line=dict(width=2, color=colour)), hovertemplate=f"{name}<br>a_w %{{x:.3f}} m/s²<br>%{{y:.3f}}<extra></extra>"))
     figure.update_xaxes(title_text="comfort: Wk-weighted RMS seat acceleration a_w [m/s²] (lower is better)")
     figure.update_yaxes(title_text="road holding: RMS dynamic tyre load / static load (lower is better)")
     return apply_theme(figure, height=height)

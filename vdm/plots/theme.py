@@ -4,41 +4,21 @@ from __future__ import annotations
 
 import plotly.graph_objects as go
 
-#: Colour of each output name, so a quantity looks the same on every screen.
-OUTPUT_COLOURS = {
-    "body": "#1f77b4",
-    "pitch": "#d62728",
-    "front_body": "#2ca02c",
-    "rear_body": "#9467bd",
-    "front_wheel": "#ff7f0e",
-    "rear_wheel": "#8c564b",
-    "front_road": "#7f7f7f",
-    "rear_road": "#bcbd22",
-    "front_suspension_deflection": "#17becf",
-    "rear_suspension_deflection": "#e377c2",
-    "front_tire_force": "#ff9896",
-    "rear_tire_force": "#98df8a",
-    "front_suspension_force": "#aec7e8",
-    "rear_suspension_force": "#c5b0d5",
-}
+from ..outputs import OUTPUTS, output
 
-#: Short labels in the paper's notation (Fig. 1).
-OUTPUT_LABELS = {
-    "body": "y_v body (CG)",
-    "pitch": "θ pitch",
-    "front_body": "y_sd front body",
-    "rear_body": "y_st rear body",
-    "front_wheel": "y_rd front wheel",
-    "rear_wheel": "y_rt rear wheel",
-    "front_road": "y_pd front road",
-    "rear_road": "y_pt rear road",
-    "front_suspension_deflection": "y_sd − y_rd front susp. defl.",
-    "rear_suspension_deflection": "y_st − y_rt rear susp. defl.",
-    "front_tire_force": "F_T,rd front tyre force",
-    "rear_tire_force": "F_T,rt rear tyre force",
-    "front_suspension_force": "F_T,sd front susp. force",
-    "rear_suspension_force": "F_T,st rear susp. force",
-}
+#: Colour of each output of :data:`vdm.outputs.OUTPUTS`, in table order, so a
+#: quantity looks the same on every screen.
+_PALETTE = (
+    "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#7f7f7f",
+    "#bcbd22", "#17becf", "#e377c2", "#ff9896", "#98df8a", "#aec7e8", "#c5b0d5",
+)
+OUTPUT_COLOURS = {o.name: colour for o, colour in zip(OUTPUTS, _PALETTE, strict=True)}
+
+
+def output_label(name: str) -> str:
+    """The reader's label of an output (the table's, e.g. ``"y_v body (CG)"``)."""
+    return output(name).label
+
 
 BASELINE_OPACITY = 0.35
 

@@ -1,0 +1,109 @@
+"""Discrete-time propagation of linear systems ``x' = A x + B u`` with the input linear between samples.
+
+Used by the transient ride (:func:`vdm.simulate`) and the IRI's golden car
+(:func:`vdm.roads.iri`). Exact for a first-order hold (the input a straight
+line between samples), vectorised over time: no Python loop over samples.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import scipy.linalg
+
+from .model import MODAL_CONDITION_LIMIT, ModalBasis
+
+__all__ = ["discretise_foh", "foh_gains", "propagate", "propagate_modes"]
+
+
+def discretise_foh(state: np.ndarray, state_input: np.ndarray, step: float):
+    """Exact first-order-hold discretisation of ``x' = A x + B u`` over ``step`` [s].
+
+    Exponentiates ``[[A h, B h, 0], [0, 0, I], [0, 0, 0]]`` (time scaled by the
+    step ``h``, the input ramping from ``u_k`` to ``u_{k+1}``) to get ``Phi``,
+    ``G1``, ``G2`` with ``x_{k+1} = Phi x_k + G1 u_k + G2 (u_{k+1} - u_k)``.
+    """
+    n, m = state_input.shape
+    block = np.zeros((n + 2 * m, n + 2 * m))
+    block[:n, :n] = state * step
+    block[:n, n:n + m] = state_input * step
+    block[n:n + m, n + m:] = np.eye(m)
+    exponential = scipy.linalg.expm(block)
+    return exponential[:n, :n], exponential[:n, n:n + m], exponential[:n, n + m:]
+
+
+def propagate(transition: np.ndarray, forcing: np.ndarray, initial: np.ndarray, modes: tuple | None = None) -> np.ndarray:
+    """States of ``x_{k+1} = Phi x_k + w_k`` from ``x_0``, vectorised over time.
+
+    Diagonalises ``Phi = V diag(mu) V^-1`` and runs each modal recursion
+    ``z_{k+1} = mu z_k + g_k`` with :func:`scipy.signal.lfilter` (one call per
+    mode, no Python loop over time). ``modes = (mu, V)`` passes a known
+    diagonalisation (for ``Phi = exp(A h)``: ``mu = exp(lambda h)`` and the
+    eigenvectors of ``A``); otherwise ``Phi`` is diagonalised here. Falls back
+    to a plain loop if ``V`` is ill-conditioned (a nearly defective, critically
+    damped system).
+    """
+    import scipy.signal  # deferred: scipy.signal costs 76 MB per kernel and the first screen does not need it
+
+    if modes is None:
+        mu, vectors = np.linalg.eig(transition)
+        usable = np.linalg.cond(vectors) < MODAL_CONDITION_LIMIT
+    else:
+        (mu, vectors), usable = modes, True
+    states = np.empty((forcing.shape[0] + 1, initial.size))
+    states[0] = initial
+    if usable:
+        modal_forcing = np.linalg.solve(vectors, forcing.T.astype(complex)).T
+        modal_initial = np.linalg.solve(vectors, initial.astype(complex))
+        modal = np.empty((forcing.shape[0], initial.size), dtype=complex)
+        for j in range(initial.size):
+            modal[:, j], _ = scipy.signal.lfilter([1.0], [1.0, -mu[j]], modal_forcing[:, j], zi=[mu[j] * modal_initial[j]])
+        states[1:] = (modal @ vectors.T).real
+    else:  # rare: defective transition matrix
+        for k in range(forcing.shape[0]):
+            states[k + 1] = transition @ states[k] + forcing[k]
+    return states
+
+
+def foh_gains(eigenvalues: np.ndarray, step: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """First-order hold of one mode ``z' = lambda z + b u`` over ``step`` ``h`` [s], per eigenvalue.
+
+    With ``u`` linear from ``u_k`` to ``u_{k+1}`` over the step (``x = lambda h``)::
+
+        z_{k+1} = e^x z_k + b [g1 u_k + g2 (u_{k+1} - u_k)]
+        g1 = integral_0^h e^{lambda (h - s)} ds       = h (e^x - 1) / x
+        g2 = integral_0^h e^{lambda (h - s)} s/h ds   = h (e^x - 1 - x) / x^2
+
+    the modal form of :func:`discretise_foh`. ``e^x - 1`` is ``expm1``; below
+    ``|x| = 0.01`` ``g2`` is its series ``h sum x^n / (n + 2)!`` (9 terms, exact to
+    round-off), where the subtraction would lose digits.
+    """
+    x = eigenvalues * step
+    g1 = step * np.expm1(x) / x
+    small = np.abs(x) < 1e-2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        g2 = step * (np.expm1(x) - x) / x**2
+    series = sum(x**n / math.factorial(n + 2) for n in range(9))
+    g2 = np.where(small, step * series, g2)
+    return np.exp(x), g1, g2
+
+
+def propagate_modes(basis: ModalBasis, u: np.ndarray, step: float, initial: np.ndarray) -> np.ndarray:
+    """States ``x`` (n, 8) of ``x' = A x + B u`` from ``initial``, mode by mode (``A = V diag(lambda) V^-1``).
+
+    Each modal coordinate ``z = V^-1 x`` follows the first-order hold of
+    :func:`foh_gains` exactly, run by :func:`scipy.signal.lfilter` (one call per
+    mode, no Python loop over time); ``x = Re(V z)``.
+    """
+    import scipy.signal  # deferred: scipy.signal costs 76 MB per kernel and the first screen does not need it
+
+    mu, g1, g2 = foh_gains(basis.eigenvalues, step)
+    drive = basis.modal_input  # (8, 2)
+    forcing = (u[:-1] @ drive.T) * (g1 - g2) + (u[1:] @ drive.T) * g2  # (n - 1, 8)
+    modal_initial = np.linalg.solve(basis.vectors, initial.astype(complex))
+    modal = np.empty((u.shape[0], mu.size), dtype=complex)
+    modal[0] = modal_initial
+    for j in range(mu.size):
+        modal[1:, j], _ = scipy.signal.lfilter([1.0], [1.0, -mu[j]], forcing[:, j], zi=[mu[j] * modal_initial[j]])
+    return modal.real @ basis.vectors.real.T - modal.imag @ basis.vectors.imag.T

@@ -1,0 +1,40 @@
+"""Ride quality on random roads: comfort (ISO 2631-1), road holding, working space,
+flat-ride checks (Olley) and the design sweep.
+
+The three measures a suspension designer trades off (the paper's refs. [3], [7],
+[9]): body vibration felt by the occupants, dynamic tyre load (road holding),
+and suspension travel (working space). numpy and scipy only.
+
+- :mod:`.random`: the response PSDs of every output on a random road;
+- :mod:`.comfort`: ISO 2631-1 weighting, a_w, VDV, crest factor, comfort reactions;
+- :mod:`.holding`: road holding, working space, tyre lift-off, the three measures;
+- :mod:`.flat_ride`: Olley's rules of thumb;
+- :mod:`.sweep`: the three measures over a spring x damper grid.
+
+The road's own roughness index lives with the roads: :func:`vdm.roads.iri`
+(kept here as ``vdm.ride.iri``).
+"""
+
+from ..iri import GOLDEN_CAR, IRI_BASE, IRI_INITIALISATION, IRI_SPEED, golden_car_transition, iri
+from .comfort import (
+    COMFORT_BANDS, DEFAULT_SEAT_BEHIND_FRONT_AXLE, WEIGHTINGS, comfort_reactions, crest_factor, seat_position,
+    vibration_dose_value, weighted_history, weighted_rms, weighting,
+)
+from .flat_ride import Check, FlatRide, flat_ride, ride_frequency
+from .holding import (
+    DEFAULT_TRAVEL, AxleHolding, AxleTravel, RideMeasures, RoadHolding, TyreContact, TyreContacts, WorkingSpace,
+    measures, road_holding, tensile_tyre_contact, working_space,
+)
+from .random import ISO8608_BAND, OutputComparison, RandomResponse, compare, random_response
+from .sweep import Sweep, scaled, sweep
+
+__all__ = [
+    "ISO8608_BAND", "RandomResponse", "random_response", "OutputComparison", "compare",
+    "DEFAULT_SEAT_BEHIND_FRONT_AXLE", "WEIGHTINGS", "COMFORT_BANDS", "seat_position", "weighting", "weighted_rms",
+    "weighted_history", "vibration_dose_value", "crest_factor", "comfort_reactions",
+    "DEFAULT_TRAVEL", "AxleHolding", "RoadHolding", "road_holding", "AxleTravel", "WorkingSpace", "working_space",
+    "TyreContact", "TyreContacts", "tensile_tyre_contact", "RideMeasures", "measures",
+    "Check", "FlatRide", "flat_ride", "ride_frequency",
+    "Sweep", "sweep", "scaled",
+    "iri", "GOLDEN_CAR", "IRI_SPEED", "IRI_BASE", "IRI_INITIALISATION", "golden_car_transition",
+]
