@@ -151,7 +151,7 @@ def _road_spec(text: str, road_types: dict) -> dict:
     if not isinstance(spec, dict) or spec.get("kind") not in road_types or spec.get("kind") == "csv":
         kinds = ", ".join(k for k in road_types if k != "csv")
         raise LinkError(f"the link's road kind must be one of {kinds}, got {spec.get('kind') if isinstance(spec, dict) else spec!r}")
-    allowed = {name for name, *_ in road_types[spec["kind"]][1]} | {"kind", "class", "shape"}
+    allowed = {parameter.name for parameter in road_types[spec["kind"]][1]} | {"kind", "class", "shape"}
     for name, number in spec.items():
         if name not in allowed:
             raise LinkError(f"the link's {spec['kind']} road has no parameter {name!r}")

@@ -16,7 +16,7 @@ import numpy as np
 from ..plots import MAX_FRAMES, drive, mode
 from ..plots.animation import frame_count
 from .screen import Screen
-from .widgets import NumberControl, log, show_figure
+from .widgets import NumberControl, guarded, show_figure
 
 
 class AnimationScreen(Screen):
@@ -54,19 +54,19 @@ class AnimationScreen(Screen):
             if generation == self._generation:
                 self.progress.max, self.progress.value = total, done
 
+        def report(text: str) -> None:  # only the latest build may speak
+            if generation == self._generation:
+                self.report(text)
+
+        @guarded(report)  # a worker must never take the kernel down; the last good animation is kept
+        def draw():
+            figure = drive(vehicle, response, road, progress=progress, baseline=baseline, baseline_response=baseline_response, **options)
+            if generation == self._generation:
+                show_figure(self.figure, figure)
+
         def build():
             try:
-                figure = drive(vehicle, response, road, progress=progress, baseline=baseline, baseline_response=baseline_response, **options)
-            except (ValueError, TypeError) as error:
-                if generation == self._generation:
-                    self.report(str(error))
-            except Exception as error:  # noqa: BLE001 - a worker must never take the kernel down
-                log.exception("animation build failed")
-                if generation == self._generation:
-                    self.report(f"internal error ({type(error).__name__}); the last good animation is kept")
-            else:
-                if generation == self._generation:
-                    show_figure(self.figure, figure)
+                draw()
             finally:
                 if generation == self._generation:
                     self.progress.layout.visibility = "hidden"
@@ -78,11 +78,6 @@ class AnimationScreen(Screen):
             self._worker.start()
         else:
             build()
-
-    def wait(self, timeout: float = 60.0) -> None:
-        """Wait for a background build (tests)."""
-        if self._worker is not None:
-            self._worker.join(timeout)
 
 
 class ModesScreen(Screen):

@@ -25,16 +25,13 @@ QUANTITY_OPTIONS = [("displacement", "displacement"), ("velocity", "velocity"), 
 
 def speed_control(session) -> NumberControl:
     """The vehicle speed in km/h (shown in m/s too), shared by the response screens."""
-    control = NumberControl("vehicle speed", "km/h", round(3.6 * session.speed, 3), 5, 200, 1, to_si=1 / 3.6)
     metres = w.HTML(f"= {session.speed:.2f} m/s")
-    control.box.children = (*control.box.children[:4], metres, control.box.children[4])
 
     def apply(value):
         session.update(speed=check_speed(value))
         metres.value = f"= {session.speed:.2f} m/s"
 
-    control._apply = apply
-    return control
+    return NumberControl("vehicle speed", "km/h", round(3.6 * session.speed, 3), 5, 200, 1, to_si=1 / 3.6, apply=apply, note=metres)
 
 
 def _output_picker(default, options=OUTPUT_NAMES, rows=8):

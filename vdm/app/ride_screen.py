@@ -12,7 +12,7 @@ from .. import ride
 from ..plots import ride_psd, trade_off
 from ..validation import positive
 from .response_screens import ResponseScreen
-from .widgets import NumberControl, show_figure
+from .widgets import NumberControl, guarded, show_figure
 
 
 class RideScreen(ResponseScreen):
@@ -65,10 +65,7 @@ class RideScreen(ResponseScreen):
             return
         i, j = divmod(points.point_inds[0], self.grid.damping_scale.size)
         self._loading_from_map = True
-        try:
-            self.session.update(vehicle=self.grid.design(self.reference, i, j))
-        except Exception as error:  # noqa: BLE001 - a click must never kill the kernel
-            self.report(f"could not load that design: {error}")
+        guarded(lambda text: self.report(f"could not load that design: {text}"))(self.session.update)(vehicle=self.grid.design(self.reference, i, j))
 
 
 def numbers_html(vehicle, response, travel, baseline=None, baseline_response=None) -> str:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import html
+from typing import NamedTuple
 
 import ipywidgets as w
 
@@ -10,45 +11,61 @@ from .. import roads
 from ..plots import profile, psd
 from ..roads import Road, SpectralRoad
 from .screen import Screen
-from .widgets import NumberControl, show_figure
+from .widgets import NumberControl, on_upload, show_figure
 
-#: road type -> (label, [(parameter, label, unit, factor to SI, default, min, max, step, integer)])
+class RoadParameter(NamedTuple):
+    """One road control: the ``vdm.roads`` argument, its label, display unit, factor to SI, default and slider range."""
+
+    name: str
+    label: str
+    unit: str
+    to_si: float
+    default: float
+    minimum: float
+    maximum: float
+    step: float
+    integer: bool
+
+
+_P = RoadParameter
+
+#: road type -> (label, its parameters)
 ROAD_TYPES = {
     "gillespie": ("Gillespie PSD (paper, Table I)", [
-        ("roughness", "G0 roughness magnitude", "×1e-6 m", 1e-6, 3.8, 0.1, 50, 0.1, False),
-        ("cutoff", "n0 cutoff wavenumber", "cycles/m", 1.0, 0.164, 0.01, 1.0, 0.001, False),
-        ("length", "profile length", "m", 1.0, 100, 10, 2000, 10, False),
-        ("harmonics", "number of harmonic terms", "", 1.0, 50, 1, 2000, 1, True),
-        ("seed", "random seed (phases)", "", 1.0, 0, 0, 1000, 1, True),
+        _P("roughness", "G0 roughness magnitude", "×1e-6 m", 1e-6, 3.8, 0.1, 50, 0.1, False),
+        _P("cutoff", "n0 cutoff wavenumber", "cycles/m", 1.0, 0.164, 0.01, 1.0, 0.001, False),
+        _P("length", "profile length", "m", 1.0, 100, 10, 2000, 10, False),
+        _P("harmonics", "number of harmonic terms", "", 1.0, 50, 1, 2000, 1, True),
+        _P("seed", "random seed (phases)", "", 1.0, 0, 0, 1000, 1, True),
     ]),
     "iso8608": ("ISO 8608 class", [
-        ("length", "profile length", "m", 1.0, 100, 10, 2000, 10, False),
-        ("harmonics", "number of harmonic terms", "", 1.0, 200, 1, 2000, 1, True),
-        ("seed", "random seed (phases)", "", 1.0, 0, 0, 1000, 1, True),
+        _P("length", "profile length", "m", 1.0, 100, 10, 2000, 10, False),
+        _P("harmonics", "number of harmonic terms", "", 1.0, 200, 1, 2000, 1, True),
+        _P("seed", "random seed (phases)", "", 1.0, 0, 0, 1000, 1, True),
     ]),
     "bump": ("Bump", [
-        ("height", "bump height", "mm", 1e-3, 50, 1, 300, 1, False),
-        ("length", "bump length", "m", 1.0, 0.5, 0.05, 10, 0.05, False),
-        ("start", "start distance", "m", 1.0, 5, 0, 100, 0.5, False),
+        _P("height", "bump height", "mm", 1e-3, 50, 1, 300, 1, False),
+        _P("length", "bump length", "m", 1.0, 0.5, 0.05, 10, 0.05, False),
+        _P("start", "start distance", "m", 1.0, 5, 0, 100, 0.5, False),
     ]),
     "pothole": ("Pothole", [
-        ("depth", "pothole depth", "mm", 1e-3, 50, 1, 300, 1, False),
-        ("length", "pothole length", "m", 1.0, 0.6, 0.05, 10, 0.05, False),
-        ("start", "start distance", "m", 1.0, 5, 0, 100, 0.5, False),
+        _P("depth", "pothole depth", "mm", 1e-3, 50, 1, 300, 1, False),
+        _P("length", "pothole length", "m", 1.0, 0.6, 0.05, 10, 0.05, False),
+        _P("start", "start distance", "m", 1.0, 5, 0, 100, 0.5, False),
     ]),
     "step": ("Step", [
-        ("height", "step height (− for down)", "mm", 1e-3, 20, -200, 200, 1, False),
-        ("start", "step distance", "m", 1.0, 5, 0, 100, 0.5, False),
+        _P("height", "step height (− for down)", "mm", 1e-3, 20, -200, 200, 1, False),
+        _P("start", "step distance", "m", 1.0, 5, 0, 100, 0.5, False),
     ]),
     "ramp": ("Ramp", [
-        ("height", "ramp rise", "mm", 1e-3, 50, -300, 300, 1, False),
-        ("length", "ramp length", "m", 1.0, 2, 0.1, 50, 0.1, False),
-        ("start", "start distance", "m", 1.0, 5, 0, 100, 0.5, False),
+        _P("height", "ramp rise", "mm", 1e-3, 50, -300, 300, 1, False),
+        _P("length", "ramp length", "m", 1.0, 2, 0.1, 50, 0.1, False),
+        _P("start", "start distance", "m", 1.0, 5, 0, 100, 0.5, False),
     ]),
     "sine": ("Sine", [
-        ("amplitude", "amplitude", "mm", 1e-3, 10, 0, 200, 1, False),
-        ("wavelength", "wavelength", "m", 1.0, 5, 0.2, 100, 0.1, False),
-        ("length", "track length", "m", 1.0, 100, 5, 2000, 5, False),
+        _P("amplitude", "amplitude", "mm", 1e-3, 10, 0, 200, 1, False),
+        _P("wavelength", "wavelength", "m", 1.0, 5, 0.2, 100, 0.1, False),
+        _P("length", "track length", "m", 1.0, 100, 5, 2000, 5, False),
     ]),
     "csv": ("Measured profile (CSV upload)", []),
 }
@@ -63,9 +80,9 @@ def road_from_spec(spec: dict) -> Road:
     """
     kind = spec["kind"]
     values = {}
-    for name, _label, _unit, to_si, default, *_range, integer in ROAD_TYPES[kind][1]:
-        value = spec.get(name, default) * to_si
-        values[name] = int(value) if integer and float(value).is_integer() else value
+    for parameter in ROAD_TYPES[kind][1]:
+        value = spec.get(parameter.name, parameter.default) * parameter.to_si
+        values[parameter.name] = int(value) if parameter.integer and float(value).is_integer() else value
     if kind == "gillespie":
         return roads.gillespie(**values)
     if kind == "iso8608":
@@ -89,11 +106,11 @@ class TrackScreen(Screen):
         self.shape = w.Dropdown(options=[("half-sine", "half_sine"), ("cosine", "cosine")], value="half_sine", description="shape", layout=w.Layout(width="200px"))
         self.shape.observe(lambda _: self._apply(), names="value")
         self.upload = w.FileUpload(accept=".csv,.txt", multiple=False, description="Upload CSV")
-        self.upload.observe(self._uploaded, names="value")
+        on_upload(self.upload, self._read_profile, self._loaded_profile, self._refused_profile)
         self.upload_help = w.HTML("<small>two columns, distance and elevation in metres; comma or whitespace separated; a header line is allowed; at most 1,000,000 points. Outside its range the road is flat at its end elevation.</small>")
         self.controls = {
-            kind: {spec[0]: NumberControl(spec[1], spec[2], spec[4], spec[5], spec[6], spec[7], to_si=spec[3], integer=spec[8], apply=lambda _value: self._apply()) for spec in specs}
-            for kind, (_, specs) in ROAD_TYPES.items()
+            kind: {p.name: NumberControl(p.label, p.unit, p.default, p.minimum, p.maximum, p.step, to_si=p.to_si, integer=p.integer, apply=lambda _value: self._apply()) for p in parameters}
+            for kind, (_, parameters) in ROAD_TYPES.items()
         }
         self.uploaded_road = None
         self.parameters = w.VBox()
@@ -174,21 +191,18 @@ class TrackScreen(Screen):
         self.message.value = ""
         self.session.update(road=road)
 
-    def _uploaded(self, change) -> None:
-        files = change["new"]
-        if not files:
-            return
-        item = files[0]
-        self.summary.value = f"<i>reading {html.escape(item.get('name', 'file'))}…</i>"
-        try:
-            road = roads.from_csv(bytes(item["content"]), name=item.get("name") or "uploaded profile")
-        except (ValueError, TypeError) as error:
-            self.report(f"{item.get('name', 'file')}: {error}")
-            self.summary.value = ""
-            return
+    def _read_profile(self, name: str, content: bytes) -> Road:
+        self.summary.value = f"<i>reading {html.escape(name)}…</i>"
+        return roads.from_csv(content, name=name if name != "file" else "uploaded profile")
+
+    def _loaded_profile(self, road: Road, _name: str) -> None:
         self.message.value = ""
         self.uploaded_road = road
         self.session.update(road=road)
+
+    def _refused_profile(self, text: str) -> None:
+        self.report(text)
+        self.summary.value = ""
 
     def render(self) -> None:
         road = self.session.road

@@ -6,6 +6,7 @@ import base64
 import dataclasses
 import html
 import os
+from typing import NamedTuple
 
 import ipywidgets as w
 
@@ -14,23 +15,36 @@ from ..parameters import Vehicle
 from ..plots import schematic
 from ..report import table_ii
 from .screen import Screen
-from .widgets import NumberControl, error_html, show_figure
+from .widgets import NumberControl, error_html, on_upload, show_figure
 
-#: (field, label in the paper's notation, unit shown, factor to SI, min, max, step)
+class Field(NamedTuple):
+    """One parameter control: the model's field, its label in the paper's notation, the display unit, slider range."""
+
+    name: str
+    label: str
+    unit: str
+    to_si: float
+    minimum: float
+    maximum: float
+    step: float
+
+
 BODY_FIELDS = [
-    ("mass", "m_v body (sprung) mass", "kg", 1.0, 200, 5000, 10),
-    ("pitch_inertia", "J_v pitch inertia", "kg m²", 1.0, 100, 12000, 50),
+    Field("mass", "m_v body (sprung) mass", "kg", 1.0, 200, 5000, 10),
+    Field("pitch_inertia", "J_v pitch inertia", "kg m²", 1.0, 100, 12000, 50),
 ]
 AXLE_FIELDS = [
-    ("cg_distance", "{l} CG to axle", "m", 1.0, 0.3, 3.0, 0.01),
-    ("unsprung_mass", "{m} unsprung mass / wheel", "kg", 1.0, 5, 200, 1),
-    ("spring_stiffness", "{ks} spring / wheel", "kN/m", 1e3, 1, 200, 0.5),
-    ("damping", "{cs} damper / wheel", "N s/m", 1.0, 0, 10000, 10),
-    ("tire_stiffness", "{k} tyre / wheel", "kN/m", 1e3, 20, 1000, 5),
-    ("tire_radius", "{r} tyre radius", "mm", 1e-3, 150, 600, 5),
-    ("spring_free_height", "{s} spring free height", "mm", 1e-3, 100, 1200, 10),
-    ("wheels", "wheels on the axle", "", 1.0, 1, 4, 1),
+    Field("cg_distance", "{l} CG to axle", "m", 1.0, 0.3, 3.0, 0.01),
+    Field("unsprung_mass", "{m} unsprung mass / wheel", "kg", 1.0, 5, 200, 1),
+    Field("spring_stiffness", "{ks} spring / wheel", "kN/m", 1e3, 1, 200, 0.5),
+    Field("damping", "{cs} damper / wheel", "N s/m", 1.0, 0, 10000, 10),
+    Field("tire_stiffness", "{k} tyre / wheel", "kN/m", 1e3, 20, 1000, 5),
+    Field("tire_radius", "{r} tyre radius", "mm", 1e-3, 150, 600, 5),
+    Field("spring_free_height", "{s} spring free height", "mm", 1e-3, 100, 1200, 10),
+    Field("wheels", "wheels on the axle", "", 1.0, 1, 4, 1),
 ]
+#: Display-to-SI factor of every (group, field) control.
+_TO_SI = {(group, f.name): f.to_si for group, fields in (("body", BODY_FIELDS), ("front", AXLE_FIELDS), ("rear", AXLE_FIELDS)) for f in fields}
 SYMBOLS = {
     "front": dict(l="l_d", m="m_d", ks="k_sd", cs="c_sd", k="k_d", r="r_d", s="s_d"),
     "rear": dict(l="l_t", m="m_t", ks="k_st", cs="c_st", k="k_t", r="r_r", s="s_r"),
@@ -82,13 +96,12 @@ class VehicleScreen(Screen):
         sections = []
         for group, fields in (("body", BODY_FIELDS), ("front", AXLE_FIELDS), ("rear", AXLE_FIELDS)):
             rows = []
-            for field, label, unit, factor, low, high, step in fields:
-                text = label.format(**SYMBOLS.get(group, {}))
+            for f in fields:
                 control = NumberControl(
-                    text, unit, _display(self.session.vehicle, group, field, factor), low, high, step,
-                    to_si=factor, integer=field == "wheels", apply=self._applier(group, field),
+                    f.label.format(**SYMBOLS.get(group, {})), f.unit, _display(self.session.vehicle, group, f.name, f.to_si), f.minimum, f.maximum, f.step,
+                    to_si=f.to_si, integer=f.name == "wheels", apply=self._applier(group, f.name),
                 )
-                self.controls[(group, field)] = control
+                self.controls[(group, f.name)] = control
                 rows.append(control.box)
             heading = {"body": "Body", "front": "Front axle (d)", "rear": "Rear axle (t)"}[group]
             sections.append(w.HTML(f"<b>{heading}</b>"))
@@ -100,7 +113,8 @@ class VehicleScreen(Screen):
         self.reset.on_click(lambda _: self._load(presets.get(self.preset.value)))
         self.download = w.HTML()
         self.upload = w.FileUpload(accept=".json", multiple=False, description="Load JSON")
-        self.upload.observe(self._uploaded, names="value")
+        on_upload(self.upload, lambda _name, content: Vehicle.from_json(content), self._loaded_file,
+                  lambda text: setattr(self.file_message, "value", error_html(text)))
         self.file_message = w.HTML(f"<small>{html.escape(self.source_note)}</small>" if self.source_note else "")
         self.link_button = w.Button(description="Link to this design", tooltip="a URL that opens this design, road, speed and tab: send it to a class", layout=w.Layout(width="auto"))
         self.link_button.on_click(lambda _: self._show_link())
@@ -135,8 +149,7 @@ class VehicleScreen(Screen):
     def _show_values(self, vehicle: Vehicle) -> None:
         """Show every value of ``vehicle`` in the controls (no model call)."""
         for (group, field), control in self.controls.items():
-            factor = next(spec[3] for spec in (BODY_FIELDS if group == "body" else AXLE_FIELDS) if spec[0] == field)
-            value = _display(vehicle, group, field, factor)
+            value = _display(vehicle, group, field, _TO_SI[(group, field)])
             if control.value != value and not control.error.value:
                 control.set(value)
 
@@ -148,18 +161,9 @@ class VehicleScreen(Screen):
         self.session.update(vehicle=vehicle)
         self.file_message.value = ""
 
-    def _uploaded(self, change) -> None:
-        files = change["new"]
-        if not files:
-            return
-        item = files[0]
-        try:
-            vehicle = Vehicle.from_json(bytes(item["content"]))
-        except (ValueError, TypeError, RecursionError) as error:
-            self.file_message.value = error_html(f"{item.get('name', 'file')}: {error}")
-            return
+    def _loaded_file(self, vehicle: Vehicle, name: str) -> None:
         self._load(vehicle)
-        self.file_message.value = f"<small>loaded {html.escape(item.get('name', 'file'))}</small>"
+        self.file_message.value = f"<small>loaded {html.escape(name)}</small>"
 
     def _show_link(self) -> None:
         query, why = self.make_link()

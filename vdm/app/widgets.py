@@ -95,9 +95,13 @@ class NumberControl:
         ``apply(si_value)``; may raise ``ValueError``/``TypeError``.
     integer : bool
         Pass whole numbers as ``int`` (a fractional typed value is passed as is, for the model to refuse).
+    tooltip : str
+        Shown when the pointer rests on the label.
+    note : ipywidgets.Widget, optional
+        Shown after the unit (e.g. the speed in m/s beside km/h); the owner keeps it up to date.
     """
 
-    def __init__(self, label: str, unit: str, value: float, minimum: float, maximum: float, step: float, *, to_si: float = 1.0, apply: Callable[[float], None] | None = None, integer: bool = False, tooltip: str = ""):
+    def __init__(self, label: str, unit: str, value: float, minimum: float, maximum: float, step: float, *, to_si: float = 1.0, apply: Callable[[float], None] | None = None, integer: bool = False, tooltip: str = "", note: w.Widget | None = None):
         self.to_si, self.integer, self._apply, self._busy = to_si, integer, apply, False
         html_style = shared("HTMLStyle", widget_string.HTMLStyle)
         self.slider = w.FloatSlider(value=value, min=min(minimum, value), max=max(maximum, value), step=step, readout=False, continuous_update=False,
@@ -106,7 +110,8 @@ class NumberControl:
         self.label = w.HTML(f'<span title="{html.escape(tooltip)}">{label}</span>', layout=_fixed_layout(width=LABEL_WIDTH), style=html_style)
         self.unit = w.HTML(unit, layout=_fixed_layout(width="90px"), style=html_style)
         self.error = w.HTML("", layout=_fixed_layout(width="auto"), style=html_style)
-        self.box = w.HBox([self.label, self.slider, self.text, self.unit, self.error], layout=_fixed_layout(align_items="center"))
+        parts = [self.label, self.slider, self.text, self.unit] + ([note] if note is not None else []) + [self.error]
+        self.box = w.HBox(parts, layout=_fixed_layout(align_items="center"))
         self.slider.observe(self._from_slider, names="value")
         self.text.observe(self._from_text, names="value")
 
@@ -177,6 +182,31 @@ class NumberControl:
             self.error.value = ""
 
         apply()
+
+
+def on_upload(upload: w.FileUpload, parse: Callable[[str, bytes], object], accept: Callable[[object, str], None], report: Callable[[str], None]) -> None:
+    """Wire a file upload: ``accept(parse(name, content), name)`` for the file chosen.
+
+    ``parse`` may raise ``ValueError`` / ``TypeError`` (or ``RecursionError`` for a
+    deeply nested JSON file): ``report`` then gets ``"<file name>: <message>"``
+    and nothing is applied. Anything else is caught by :func:`guarded`.
+    """
+
+    @guarded(report)
+    def changed(change) -> None:
+        files = change["new"]
+        if not files:
+            return
+        item = files[0]
+        name = item.get("name") or "file"
+        try:
+            value = parse(name, bytes(item["content"]))
+        except (ValueError, TypeError, RecursionError) as error:
+            report(f"{name}: {error}")
+            return
+        accept(value, name)
+
+    upload.observe(changed, names="value")
 
 
 def figure_bundle(figure: go.Figure) -> dict:
