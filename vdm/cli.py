@@ -52,7 +52,7 @@ def _serve(args) -> int:
         return 2
 
 
-def _whole_number(text: str) -> int:
+def _integer_argument(text: str) -> int:
     """argparse type: a whole number, refused with a one-line message otherwise."""
     try:
         return int(text)
@@ -76,11 +76,11 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("--json", action="store_true", help="print JSON instead of the table")
     report.set_defaults(run=_report)
     serve = commands.add_parser("serve", help="serve the dashboard with Voila, for one visitor or a class")
-    serve.add_argument("--port", type=_whole_number, default=8866, help="port (default 8866)")
+    serve.add_argument("--port", type=_integer_argument, default=8866, help="port (default 8866)")
     serve.add_argument("--host", default="localhost", help="address to bind (default localhost; 0.0.0.0 for a lab network)")
-    serve.add_argument("--pool", type=_whole_number, default=0, metavar="N", help="keep N dashboards ready in preheated kernels (default 0; for a class, the class size, started a few minutes before)")
-    serve.add_argument("--max-users", type=_whole_number, default=None, metavar="N", help="live visitors at most; the next one gets a 'class is full' page (default: from this machine's memory, 200 MB each)")
-    serve.add_argument("--cull-idle", type=_whole_number, default=600, metavar="SECONDS", help="shut down a kernel whose page is closed after this idle time (default 600)")
+    serve.add_argument("--pool", type=_integer_argument, default=0, metavar="N", help="keep N dashboards ready in preheated kernels (default 0; for a class, the class size, started a few minutes before)")
+    serve.add_argument("--max-users", type=_integer_argument, default=None, metavar="N", help="live visitors at most; the next one gets a 'class is full' page (default: from this machine's memory, 200 MB each)")
+    serve.add_argument("--cull-idle", type=_integer_argument, default=600, metavar="SECONDS", help="shut down a kernel whose page is closed after this idle time (default 600)")
     serve.add_argument("--notebook", metavar="PATH", help="serve this notebook or folder instead of the dashboard, with the same configuration (benchmarks)")
     serve.add_argument("--open", action="store_true", help="open a browser")
     serve.set_defaults(run=_serve)

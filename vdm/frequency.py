@@ -27,7 +27,7 @@ import dataclasses
 import numpy as np
 
 from .model import coordinate_transfer, matrices
-from .outputs import OUTPUT_NAMES, check_output, check_quantity, output_map
+from .outputs import check_quantity, output_map, row
 from .parameters import Vehicle
 from .validation import check_frequencies, check_speed
 
@@ -112,9 +112,8 @@ class FrequencyResponse:
             ``(i omega)^p`` for velocity (p=1, [1/s]) and acceleration (p=2, [1/s^2]);
             forces in N per m.
         """
-        check_output(name)
         check_quantity(name, quantity)
-        index = OUTPUT_NAMES.index(name)
+        index = row(name)
         response = np.sum(self.per_input[:, index, :] * self.input_amplitude, axis=1)
         order = ("displacement", "velocity", "acceleration").index(quantity)
         return response * (1j * self.omega) ** order

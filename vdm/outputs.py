@@ -22,7 +22,7 @@ import numpy as np
 
 from .parameters import Vehicle
 
-__all__ = ["Output", "OUTPUTS", "OUTPUT_NAMES", "QUANTITIES", "KINDS", "OutputMap", "output_map", "output", "offered", "unit", "check_output", "check_quantity"]
+__all__ = ["Output", "OUTPUTS", "OUTPUT_NAMES", "QUANTITIES", "KINDS", "OutputMap", "output_map", "output", "offered", "row", "unit", "check_output", "check_quantity"]
 
 #: Kinds of output: what the value is physically.
 KINDS = ("displacement", "angle", "deflection", "force", "road")
@@ -89,6 +89,7 @@ OUTPUTS = (
 OUTPUT_NAMES = tuple(o.name for o in OUTPUTS)
 
 _BY_NAME = {o.name: o for o in OUTPUTS}
+_ROW = {o.name: i for i, o in enumerate(OUTPUTS)}
 
 
 def output(name: str) -> Output:
@@ -97,6 +98,12 @@ def output(name: str) -> Output:
         return _BY_NAME[name]
     except (KeyError, TypeError):
         raise ValueError(f"unknown output {name!r}; allowed: {', '.join(OUTPUT_NAMES)}") from None
+
+
+def row(name: str) -> int:
+    """The row of output ``name`` in every per-output array (:class:`OutputMap`, ``FrequencyResponse.per_input``)."""
+    output(name)
+    return _ROW[name]
 
 
 def unit(name: str, quantity: str = "displacement") -> str:
@@ -137,17 +144,13 @@ class OutputMap:
     road: np.ndarray
 
     def index(self, name: str) -> int:
-        """Row of output ``name``: its place in :data:`OUTPUTS`."""
-        check_output(name)
-        return _ROW[name]
+        """Row of output ``name``: :func:`row`."""
+        return row(name)
 
     @functools.cached_property
     def state_rows(self) -> np.ndarray:
         """``[C_q, C_v]`` (n, 8): each output as a row over the state ``[q, q']``."""
         return _readonly(np.hstack([self.position, self.velocity]))
-
-
-_ROW = {name: row for row, name in enumerate(OUTPUT_NAMES)}
 
 
 def _readonly(array: np.ndarray) -> np.ndarray:

@@ -26,7 +26,7 @@ from .discrete import discretise_foh, propagate, propagate_modes
 from .model import coordinate_transfer, matrices
 from .modes import modal_analysis
 from .synthesis import uniform_sum
-from .outputs import OutputMap, check_output, check_quantity, offered, output_map
+from .outputs import OutputMap, check_quantity, offered, output_map, row
 from .parameters import Vehicle
 from .roads import HarmonicRoad, Road
 from .validation import check_speed, positive
@@ -92,9 +92,8 @@ class TimeResponse:
             Linear [m, m/s, m/s^2] or angular for pitch [rad, rad/s, rad/s^2];
             forces [N] accept only ``"displacement"``.
         """
-        check_output(name)
         check_quantity(name, quantity)
-        i = self._outputs.index(name)
+        i = row(name)
         c = self.coordinates
         position, velocity, road = self._outputs.position[i], self._outputs.velocity[i], self._outputs.road[i]
         if quantity == "displacement":

@@ -49,7 +49,7 @@ def default_max_users(pool: int = 0, memory: int | None = None) -> int:
     return max(1, (memory - MEMORY_RESERVE - pool * MEMORY_PER_POOLED) // MEMORY_PER_VISITOR)
 
 
-def _whole_number(option: str, value, minimum: int, allowed: str) -> int:
+def _check_option(option: str, value, minimum: int, allowed: str) -> int:
     if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
         raise OptionError(f"{option} must be {allowed}, got {value!r}")
     return value
@@ -107,22 +107,17 @@ class ServeOptions:
     open_browser: bool = False
 
     def __post_init__(self) -> None:
-        _whole_number("--port", self.port, 1, "a whole number from 1 to 65535")
+        _check_option("--port", self.port, 1, "a whole number from 1 to 65535")
         if self.port > 65535:
             raise OptionError(f"--port must be a whole number from 1 to 65535, got {self.port!r}")
         if not isinstance(self.host, str) or not self.host.strip():
             raise OptionError(f"--host must be an address such as localhost or 0.0.0.0, got {self.host!r}")
-        _whole_number("--pool", self.pool, 0, "a whole number >= 0 (dashboards kept ready)")
+        _check_option("--pool", self.pool, 0, "a whole number >= 0 (dashboards kept ready)")
         if self.max_users is None:
             object.__setattr__(self, "max_users", default_max_users(self.pool))
-        _whole_number("--max-users", self.max_users, 1, "a whole number >= 1 (live visitors at most)")
-        _whole_number("--cull-idle", self.cull_idle_seconds, 10, "a whole number of seconds >= 10")
+        _check_option("--max-users", self.max_users, 1, "a whole number >= 1 (live visitors at most)")
+        _check_option("--cull-idle", self.cull_idle_seconds, 10, "a whole number of seconds >= 10")
         notebook = Path(self.notebook)
         if not notebook.exists():
             raise OptionError(f"--notebook {str(notebook)!r} does not exist (the dashboard notebook is missing from the installation?)")
         object.__setattr__(self, "notebook", notebook.resolve())
-
-    @property
-    def kernel_budget(self) -> int:
-        """Kernels alive at most: visitors plus the pool [count]."""
-        return self.max_users + self.pool
