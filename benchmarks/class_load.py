@@ -49,7 +49,7 @@ import vdm  # noqa: E402
 PAGES = {
     # page -> (notebook, the change a student makes: widget model, value shown at start)
     "control": (ROOT / "benchmarks" / "control.ipynb", ("FloatSliderModel", 1.0)),
-    "vdm": (ROOT / "vdm" / "app" / "dashboard.ipynb", ("FloatTextModel", vdm.presets.paper().mass)),
+    "vdm": (ROOT / "vdm" / "app" / "dashboard.ipynb", ("TextModel", vdm.presets.paper().mass)),
 }
 
 

@@ -58,7 +58,7 @@ def test_default_session_is_the_paper(dashboard):
 def test_vehicle_control_changes_model_table_and_schematic(dashboard):
     vehicle_screen = screen(dashboard, "Vehicle")
     before = plotted(vehicle_screen.figure)
-    vehicle_screen.controls[("front", "spring_stiffness")].text.value = 20.0  # kN/m per wheel
+    vehicle_screen.controls[("front", "spring_stiffness")].text.value = "20.0"  # kN/m per wheel
     vehicle = dashboard.session.vehicle
     assert vehicle.front.spring_stiffness == 20e3
     expected = vdm.modal_analysis(vehicle).natural_frequency_hz
@@ -74,22 +74,51 @@ def test_invalid_value_shows_the_message_and_keeps_the_figures(dashboard):
     vehicle_screen = screen(dashboard, "Vehicle")
     good_vehicle, good_figure, good_table = dashboard.session.vehicle, vehicle_screen.figure.outputs, vehicle_screen.table.value
     control = vehicle_screen.controls[("body", "mass")]
-    control.text.value = -5.0
+    control.text.value = "-5.0"
     assert "Vehicle.mass must be a finite number &gt; 0 kg, got -5.0 kg" in control.error.value
     assert dashboard.session.vehicle is good_vehicle
     assert vehicle_screen.figure.outputs is good_figure and vehicle_screen.table.value == good_table
     wheels = vehicle_screen.controls[("rear", "wheels")]
-    wheels.text.value = 1.5
+    wheels.text.value = "1.5"
     assert "Axle.wheels must be an integer &gt;= 1" in wheels.error.value
-    control.text.value = 1600.0  # a good value clears the message
+    control.text.value = "1600.0"  # a good value clears the message
     assert control.error.value == "" and dashboard.session.vehicle.mass == 1600.0
 
 
-def test_typed_value_beyond_the_slider_widens_it_rather_than_clamping(dashboard):
+def test_a_value_beyond_the_usual_range_is_taken_with_a_warning_and_the_slider_keeps_its_range(dashboard):
     control = screen(dashboard, "Vehicle").controls[("body", "mass")]
-    control.text.value = 9000.0
-    assert control.slider.max >= 9000.0 and control.slider.value == 9000.0
-    assert dashboard.session.vehicle.mass == 9000.0
+    control.text.value = "1e12"
+    assert dashboard.session.vehicle.mass == 1e12  # taken as typed, never clamped
+    assert control.slider.max == 5000 and control.slider.value == 5000  # the slider rests at its end
+    assert "outside the usual range for a road vehicle: 200–5000 kg" in control.error.value
+    assert control.text.value == "1e+12"
+    control.text.value = "1500"
+    assert control.error.value == "" and control.slider.value == 1500
+
+
+@pytest.mark.parametrize("typed, expected", [("1,5", 1.5), (" 1.25 ", 1.25), ("2e0", 2.0)])
+def test_a_decimal_comma_is_a_decimal_point(dashboard, typed, expected):
+    control = screen(dashboard, "Vehicle").controls[("front", "cg_distance")]
+    control.text.value = typed
+    assert dashboard.session.vehicle.front.cg_distance == expected and control.error.value == ""
+
+
+@pytest.mark.parametrize("typed, words", [("abc", "'abc' is not a number"), ("", "the field is empty"), ("1,000.5", "mixes decimal marks")])
+def test_text_that_is_not_a_number_reverts_and_says_why(dashboard, typed, words):
+    control = screen(dashboard, "Vehicle").controls[("front", "cg_distance")]
+    before = dashboard.session.vehicle
+    control.text.value = typed
+    assert dashboard.session.vehicle is before
+    assert words in control.error.value.replace("&#x27;", "'") and "the value in use is still 1.17 m" in control.error.value
+    assert control.text.value == "1.17"  # the field shows the value in use again
+
+
+def test_a_refused_value_reverts_the_field_and_the_note_to_the_value_in_use(dashboard):
+    speed = screen(dashboard, "Time response").speed
+    speed.text.value = "-5"
+    assert "speed must be a finite number &gt; 0 m/s" in speed.error.value and "the value in use is still 72 km/h" in speed.error.value
+    assert speed.text.value == "72" and dashboard.session.speed == 20.0
+    assert "= 20.00 m/s" in speed.note.value
 
 
 def test_presets_reset_and_json_round_trip(dashboard):
@@ -97,7 +126,7 @@ def test_presets_reset_and_json_round_trip(dashboard):
     vehicle_screen.preset.value = "suv"
     assert dashboard.session.vehicle == vdm.presets.suv()
     assert vehicle_screen.controls[("front", "spring_stiffness")].value == pytest.approx(29.4)
-    vehicle_screen.controls[("body", "mass")].text.value = 2500.0
+    vehicle_screen.controls[("body", "mass")].text.value = "2500.0"
     vehicle_screen.reset.click()
     assert dashboard.session.vehicle == vdm.presets.suv()
     assert "data:application/json;base64," in vehicle_screen.download.value
@@ -112,7 +141,7 @@ def test_presets_reset_and_json_round_trip(dashboard):
 
 def test_time_response_figure_is_the_model_response(dashboard):
     time_screen = screen(dashboard, "Time response")
-    time_screen.speed.text.value = 36.0  # km/h
+    time_screen.speed.text.value = "36.0"  # km/h
     assert dashboard.session.speed == pytest.approx(10.0)
     expected = vdm.steady_state_response(vdm.presets.paper(), dashboard.session.road, 10.0)
     trace = time_screen.figure.data[0]
@@ -121,7 +150,7 @@ def test_time_response_figure_is_the_model_response(dashboard):
     assert "RMS" in time_screen.stats.value
     time_screen.quantity.value = "acceleration"
     assert_shown(time_screen.figure.data[0].y, expected.get("body", "acceleration"))
-    time_screen.speed.text.value = 0.0
+    time_screen.speed.text.value = "0.0"
     assert "speed must be a finite number &gt; 0" in time_screen.speed.error.value
     assert_shown(time_screen.figure.data[0].y, expected.get("body", "acceleration"))
 
@@ -154,8 +183,8 @@ def test_track_screen_profile_psd_and_bad_input(dashboard):
     road = dashboard.session.road
     np.testing.assert_allclose(values(profile["y"]) / 1000, road(values(profile["x"])), atol=1e-12)
     assert plotted(track.spectrum)["layout"]["xaxis"]["type"] == "log"
-    track.controls["gillespie"]["harmonics"].text.value = 0.0
-    assert "harmonics must be an integer from 1 to 10,000" in track.message.value
+    track.controls["gillespie"]["harmonics"].text.value = "0.0"
+    assert "harmonics must be an integer from 1 to 10,000" in track.controls["gillespie"]["harmonics"].error.value  # beside the field
     assert dashboard.session.road is road
     bad = b"distance,elevation\n0,0\n1,oops\n"
     track.kind.value = "csv"
@@ -171,10 +200,10 @@ def test_animation_has_frames_and_refuses_too_many(dashboard):
     spec = plotted(animation.figure)
     expected = int(4 * 20 / 0.5) + 1  # max time 4 s at 20 fps, playback 0.5
     assert len(spec["frames"]) == expected
-    animation.max_time.text.value = 30.0  # cut to the 5 s ride: 201 frames
+    animation.max_time.text.value = "30.0"  # cut to the 5 s ride: 201 frames
     assert len(plotted(animation.figure)["frames"]) == 201
-    animation.fps.text.value = 60.0  # 601 frames: refused
-    assert "at most 600 are allowed" in animation.message.value
+    animation.fps.text.value = "60.0"  # 601 frames: refused beside the field
+    assert "at most 600 are allowed" in animation.fps.error.value and animation.fps.value == 20
     assert len(plotted(animation.figure)["frames"]) == 201  # the last good animation stays
 
 
@@ -192,7 +221,7 @@ def test_results_are_computed_once_per_change(dashboard):
         screen(dashboard, title)
     session = dashboard.session
     before = session.computations
-    screen(dashboard, "Vehicle").controls[("body", "pitch_inertia")].text.value = 2600.0
+    screen(dashboard, "Vehicle").controls[("body", "pitch_inertia")].text.value = "2600.0"
     after_vehicle = session.computations
     assert after_vehicle - before == 2  # modes and statics for the new vehicle, once
     for title in ("Time response", "Frequency response", "Modes", "Vehicle"):
@@ -204,7 +233,7 @@ def test_results_are_computed_once_per_change(dashboard):
 def test_a_hidden_screen_waits_until_shown(dashboard):
     modes_screen = screen(dashboard, "Modes")
     renders = modes_screen.renders
-    screen(dashboard, "Vehicle").controls[("body", "mass")].text.value = 1400.0
+    screen(dashboard, "Vehicle").controls[("body", "mass")].text.value = "1400.0"
     assert modes_screen.renders == renders and modes_screen.stale
     screen(dashboard, "Modes")
     assert modes_screen.renders == renders + 1
@@ -238,7 +267,7 @@ def test_ride_quality_screen_numbers_and_map_click(dashboard):
 def test_pinned_baseline_is_drawn_on_the_screens(dashboard):
     baseline = dashboard.session.vehicle
     dashboard.pin.click()
-    screen(dashboard, "Vehicle").controls[("body", "mass")].text.value = 1900.0
+    screen(dashboard, "Vehicle").controls[("body", "mass")].text.value = "1900.0"
     time_screen = screen(dashboard, "Time response")
     names = [trace.name for trace in time_screen.figure.data]
     assert sum("(baseline)" in n for n in names) == 4

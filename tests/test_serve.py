@@ -186,7 +186,7 @@ def test_a_link_opens_its_design_road_speed_and_tab_cold_or_pooled(tmp_path, poo
             wait_for_pool(url, 1)
         seen = asyncio.run(visitors.visit(url + "?" + _linked_query(), timeout=300))
     assert seen.outcome == "served", seen.error
-    numbers = [s["value"] for s in _state(seen, "FloatTextModel")]
+    numbers = [visitors.shown_number(s) for s in _state(seen, "TextModel")]
     assert 1234.0 in numbers and 50.0 in numbers and 80.0 in numbers
     assert PAPER_MASS not in numbers
     assert [s["selected_index"] for s in _state(seen, "TabModel")] == [1]  # Track
@@ -207,7 +207,7 @@ def test_a_bad_or_tampered_link_shows_a_message_and_the_papers_car(tmp_path, que
     assert seen.outcome == "served", seen.error
     text = " ".join(s.get("value", "") for s in _state(seen, "HTMLModel"))
     assert "This link cannot be opened" in text and words in text.replace("&#x27;", "'").replace("&gt;", ">")
-    assert PAPER_MASS in [s["value"] for s in _state(seen, "FloatTextModel")]
+    assert PAPER_MASS in [visitors.shown_number(s) for s in _state(seen, "TextModel")]
     assert "Traceback" not in text
 
 
@@ -238,9 +238,9 @@ def test_kernel_health_page_close_and_a_legacy_client(tmp_path):
                     message = await asyncio.wait_for(ws.recv(), 60)
                     message = json.loads(message) if isinstance(message, str) else {}
                     state = message.get("content", {}).get("data", {}).get("state", {})
-                    if state.get("_model_name") == "FloatTextModel" and state.get("value") == PAPER_MASS:
+                    if visitors.shown_number(state) == PAPER_MASS:
                         mass = message["content"]["comm_id"]
-                await ws.send(comm_msg(mass, {"method": "update", "state": {"value": 1600.0}, "buffer_paths": []}))  # redraws the live figure
+                await ws.send(comm_msg(mass, {"method": "update", "state": {"value": "1600"}, "buffer_paths": []}))  # redraws the live figure
                 binary = 0
                 deadline = time.monotonic() + 30
                 while time.monotonic() < deadline and binary == 0:
@@ -308,7 +308,7 @@ def test_a_link_round_trip_inside_one_kernel():
     first.track.kind.value = "sine"
     first.track.controls["sine"]["amplitude"].set(12.0, notify=True)
     first.speed.set(54.0, notify=True)
-    first.speed.text.value = -1.0  # refused: the link must carry the speed in use, 54 km/h
+    first.speed.text.value = "-1.0"  # refused: the link must carry the speed in use, 54 km/h
     first.select("Modes")
     query, why = first.link_query()
     assert why is None

@@ -30,7 +30,7 @@ def test_link_to_this_design_opens_the_same_design_speed_and_tab(server, browser
     mass.press("Enter")
     page.wait_for_timeout(1500)
     page.get_by_role("button", name="Link to this design").click()
-    field = page.locator("input[type=text]:visible").last
+    field = page.locator(".vdm-link-address input")
     page.wait_for_function("(el) => el.value.includes('design=')", arg=field.element_handle(), timeout=30_000)
     address = field.input_value()
     assert address.startswith(server) and "tab=vehicle" in address

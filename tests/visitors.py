@@ -211,12 +211,28 @@ async def _change(socket, session: str, result: Visit, change, start: float) -> 
             break
 
 
-def number_field(value: float, model: str = "FloatTextModel"):
-    """A ``change`` for :func:`visit`: the first widget of ``model`` showing ``value`` gets ``value * 1.1``."""
+def shown_number(state: dict) -> float | None:
+    """The number a dashboard number field (a TextModel, vdm.app.widgets.NumberControl) shows; None for other widgets."""
+    if state.get("_model_name") != "TextModel":
+        return None
+    try:
+        return float(state.get("value", ""))
+    except ValueError:
+        return None
+
+
+def number_field(value: float, model: str = "TextModel"):
+    """A ``change`` for :func:`visit`: the first widget of ``model`` showing ``value`` gets ``value * 1.1``.
+
+    A ``TextModel`` is a dashboard number field: it shows and is sent text;
+    any other model (a slider) is sent the number.
+    """
 
     def change(widgets):
         for model_id, state in widgets.items():
-            if state.get("_model_name") == model and state.get("value") == value:
+            if model == "TextModel" and shown_number(state) == value:
+                return model_id, {"value": f"{round(value * 1.1, 6):g}"}
+            if model != "TextModel" and state.get("_model_name") == model and state.get("value") == value:
                 return model_id, {"value": round(value * 1.1, 6)}
         raise LookupError(f"no {model} shows {value}")
 

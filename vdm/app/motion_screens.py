@@ -14,7 +14,8 @@ import ipywidgets as w
 import numpy as np
 
 from ..plots import MAX_FRAMES, drive, mode
-from ..plots.animation import frame_count
+from ..plots.animation import checked_frame_count, frame_count
+from ..validation import positive
 from .screen import Screen
 from .widgets import NumberControl, guarded, show_figure
 
@@ -26,10 +27,10 @@ class AnimationScreen(Screen):
     threaded = True
 
     def build(self):
-        self.playback = NumberControl("playback speed scale", "× real time", 0.5, 0.05, 2, 0.05, apply=lambda _: self.refresh())
-        self.exaggeration = NumberControl("displacement scale", "×", 3, 1, 50, 1, apply=lambda _: self.refresh())
-        self.fps = NumberControl("frames per second", "fps", 20, 5, 60, 1, apply=lambda _: self.refresh())
-        self.max_time = NumberControl("maximum animation time", "s", 4, 0.5, 30, 0.5, apply=lambda _: self.refresh())
+        self.playback = NumberControl("playback speed scale", "× real time", 0.5, 0.05, 2, 0.05, apply=self._changed)
+        self.exaggeration = NumberControl("displacement scale", "×", 3, 1, 50, 1, apply=self._changed)
+        self.fps = NumberControl("frames per second", "fps", 20, 5, 60, 1, apply=self._changed)
+        self.max_time = NumberControl("maximum animation time", "s", 4, 0.5, 30, 0.5, apply=self._changed)
         self.progress = w.IntProgress(value=0, min=0, max=1, description="building", layout=w.Layout(visibility="hidden", width="360px"))
         self.figure = w.Output()
         self._generation = 0
@@ -39,9 +40,20 @@ class AnimationScreen(Screen):
         info = w.HTML(f"<small>Uses the Time response screen's ride (speed, steady state or transient). At most {MAX_FRAMES} frames.</small>")
         return [w.VBox([c.box for c in controls]), info, self.message, self.progress, self.figure]
 
+    def _options(self) -> dict:
+        return dict(playback=self.playback.si_value(), exaggeration=self.exaggeration.si_value(), fps=self.fps.si_value(), max_time=self.max_time.si_value())
+
+    def _changed(self, _value) -> None:
+        """A control changed: refuse it beside the control if the animation would be impossible, else redraw."""
+        options = self._options()
+        for name in ("playback", "exaggeration", "fps", "max_time"):
+            positive(name, options[name])
+        checked_frame_count(float(self.session.time_response().time[-1]), options["playback"], options["fps"], options["max_time"])
+        self.refresh()
+
     def render(self) -> None:
         session = self.session
-        options = dict(playback=self.playback.si_value(), exaggeration=self.exaggeration.si_value(), fps=self.fps.si_value(), max_time=self.max_time.si_value())
+        options = self._options()
         response = session.time_response()
         duration = min(options["max_time"], float(response.time[-1]))
         count = frame_count(duration, options["fps"], options["playback"]) if all(v > 0 for v in options.values()) else 0

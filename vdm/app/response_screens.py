@@ -31,7 +31,7 @@ def speed_control(session) -> NumberControl:
         session.update(speed=check_speed(value))
         metres.value = f"= {session.speed:.2f} m/s"
 
-    return NumberControl("vehicle speed", "km/h", round(3.6 * session.speed, 3), 5, 200, 1, to_si=1 / 3.6, apply=apply, note=metres)
+    return NumberControl("vehicle speed", "km/h", round(3.6 * session.speed, 3), 5, 200, 1, to_si=1 / 3.6, apply=apply, note=metres, usual="for a road vehicle")
 
 
 def _output_picker(default, options=OUTPUT_NAMES, rows=8):

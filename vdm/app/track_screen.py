@@ -109,7 +109,7 @@ class TrackScreen(Screen):
         on_upload(self.upload, self._read_profile, self._loaded_profile, self._refused_profile)
         self.upload_help = w.HTML("<small>two columns, distance and elevation in metres; comma or whitespace separated; a header line is allowed; at most 1,000,000 points. Outside its range the road is flat at its end elevation.</small>")
         self.controls = {
-            kind: {p.name: NumberControl(p.label, p.unit, p.default, p.minimum, p.maximum, p.step, to_si=p.to_si, integer=p.integer, apply=lambda _value: self._apply()) for p in parameters}
+            kind: {p.name: NumberControl(p.label, p.unit, p.default, p.minimum, p.maximum, p.step, to_si=p.to_si, integer=p.integer, apply=lambda _value: self._use_road()) for p in parameters}
             for kind, (_, parameters) in ROAD_TYPES.items()
         }
         self.uploaded_road = None
@@ -179,17 +179,20 @@ class TrackScreen(Screen):
 
     _loading = False
 
-    def _apply(self) -> None:
-        """Build the road from the controls; a refused value shows its message here."""
+    def _use_road(self) -> None:
+        """Build the road from the controls and use it; ``ValueError``/``TypeError`` for a refused value (shown beside its control)."""
         if self._loading:
             return
-        try:
-            road = road_from_spec(self.spec())
-        except (ValueError, TypeError) as error:
-            self.report(str(error))
-            return
+        road = road_from_spec(self.spec())
         self.message.value = ""
         self.session.update(road=road)
+
+    def _apply(self) -> None:
+        """:meth:`_use_road` for a change of a drop-down; a refused setting shows its message on the screen."""
+        try:
+            self._use_road()
+        except (ValueError, TypeError) as error:
+            self.report(str(error))
 
     def _read_profile(self, name: str, content: bytes) -> Road:
         self.summary.value = f"<i>reading {html.escape(name)}…</i>"

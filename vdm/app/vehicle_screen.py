@@ -99,7 +99,7 @@ class VehicleScreen(Screen):
             for f in fields:
                 control = NumberControl(
                     f.label.format(**SYMBOLS.get(group, {})), f.unit, _display(self.session.vehicle, group, f.name, f.to_si), f.minimum, f.maximum, f.step,
-                    to_si=f.to_si, integer=f.name == "wheels", apply=self._applier(group, f.name),
+                    to_si=f.to_si, integer=f.name == "wheels", apply=self._applier(group, f.name), usual="for a road vehicle",
                 )
                 self.controls[(group, f.name)] = control
                 rows.append(control.box)
@@ -119,6 +119,7 @@ class VehicleScreen(Screen):
         self.link_button = w.Button(description="Link to this design", tooltip="a URL that opens this design, road, speed and tab: send it to a class", layout=w.Layout(width="auto"))
         self.link_button.on_click(lambda _: self._show_link())
         self.link_text = w.Text(description="", placeholder="", layout=w.Layout(width="100%", display="none"))
+        self.link_text.add_class("vdm-link-address")
         self.link_note = w.HTML()
         tools = [self.preset, self.reset, self.download, self.upload] + ([self.link_button] if self.make_link else []) + [self.file_message]
         toolbar = w.VBox([w.HBox(tools, layout=w.Layout(align_items="center", flex_flow="row wrap")), self.link_note, self.link_text])

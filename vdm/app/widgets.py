@@ -74,21 +74,54 @@ def _fixed_layout(**spec) -> w.Layout:
     return shared("layout " + repr(sorted(spec.items())), lambda: w.Layout(**spec))
 
 
+def parse_number(text: str) -> float:
+    """The number a student typed: a decimal point or a decimal comma, nothing dropped.
+
+    ``"1.5"``, ``"1,5"`` and ``" 2e3 "`` are numbers; ``"1,000.5"`` (two marks),
+    ``""`` and ``"abc"`` raise ``ValueError`` saying why. ``inf`` and ``nan`` are
+    returned as such for the model to refuse with its own message.
+    """
+    cleaned = text.strip().replace(" ", "")
+    if not cleaned:
+        raise ValueError("the field is empty: type a number")
+    if "," in cleaned:
+        if "." in cleaned or cleaned.count(",") > 1:
+            raise ValueError(f"{text!r} mixes decimal marks: type one number with one decimal point or comma, e.g. 1.5")
+        cleaned = cleaned.replace(",", ".")
+    try:
+        return float(cleaned)
+    except ValueError:
+        raise ValueError(f"{text!r} is not a number: type digits, e.g. 1.5") from None
+
+
+def format_number(value: float) -> str:
+    """A value as the field shows it: up to 10 significant digits, no trailing zeros."""
+    return f"{value:.10g}"
+
+
+WARNING_STYLE = "color:#8a5300;font-size:12px;"
+
+
 class NumberControl:
-    """A slider with a typed value beside it, a unit, and an error message slot.
+    """A slider with a typed value beside it, a unit, and one message slot.
 
     The user works in display units (kN/m, mm, km/h ...); ``apply`` receives the
-    SI value (display value x ``to_si``). If ``apply`` raises ``ValueError`` or
-    ``TypeError`` the message appears beside the control and the previous
-    result stays. A typed value outside the slider's range widens the range:
-    it is never clamped.
+    SI value (display value x ``to_si``). Values change only by a deliberate
+    entry (typed and Enter, or the field left) or a slider move: the field is a
+    text field, so a scroll wheel over it changes nothing. A decimal comma is
+    read as a decimal point; text that is not a number is refused with a
+    message. If ``apply`` raises ``ValueError`` or ``TypeError`` its message
+    appears beside the control, the field goes back to the value in use, and
+    the previous result stays. A value outside the slider's range (the usual
+    range) is taken, with a warning beside it; the slider keeps its range and
+    rests at its end. Nothing is clamped: the value in use is the typed one.
 
     Parameters
     ----------
     label, unit : str
         Shown left of the slider and right of the typed value.
     value, minimum, maximum, step : float
-        In display units.
+        In display units; ``minimum`` to ``maximum`` is also the usual range warned outside of.
     to_si : float
         Factor from display unit to SI.
     apply : callable
@@ -99,89 +132,110 @@ class NumberControl:
         Shown when the pointer rests on the label.
     note : ipywidgets.Widget, optional
         Shown after the unit (e.g. the speed in m/s beside km/h); the owner keeps it up to date.
+    usual : str
+        What the usual range is usual for, in the warning ("for a car").
     """
 
-    def __init__(self, label: str, unit: str, value: float, minimum: float, maximum: float, step: float, *, to_si: float = 1.0, apply: Callable[[float], None] | None = None, integer: bool = False, tooltip: str = "", note: w.Widget | None = None):
-        self.to_si, self.integer, self._apply, self._busy = to_si, integer, apply, False
+    def __init__(self, label: str, unit: str, value: float, minimum: float, maximum: float, step: float, *, to_si: float = 1.0, apply: Callable[[float], None] | None = None, integer: bool = False, tooltip: str = "", note: w.Widget | None = None, usual: str = ""):
+        self.to_si, self.integer, self.apply, self._busy = to_si, integer, apply, False
+        self.unit_text, self.usual, self.note = unit, usual, note
+        self._value = float(value)
         html_style = shared("HTMLStyle", widget_string.HTMLStyle)
-        self.slider = w.FloatSlider(value=value, min=min(minimum, value), max=max(maximum, value), step=step, readout=False, continuous_update=False,
+        self.slider = w.FloatSlider(value=min(max(value, minimum), maximum), min=minimum, max=maximum, step=step, readout=False, continuous_update=False,
                                     layout=_fixed_layout(width="170px"), style=shared("SliderStyle", w.SliderStyle))
-        self.text = w.FloatText(value=value, step=step, layout=_fixed_layout(width="95px"), style=shared("DescriptionStyle", widget_string.DescriptionStyle))
+        self.text = w.Text(value=format_number(value), continuous_update=False, layout=_fixed_layout(width="95px"), style=shared("TextStyle", widget_string.TextStyle))
         self.label = w.HTML(f'<span title="{html.escape(tooltip)}">{label}</span>', layout=_fixed_layout(width=LABEL_WIDTH), style=html_style)
         self.unit = w.HTML(unit, layout=_fixed_layout(width="90px"), style=html_style)
         self.error = w.HTML("", layout=_fixed_layout(width="auto"), style=html_style)
         parts = [self.label, self.slider, self.text, self.unit] + ([note] if note is not None else []) + [self.error]
         self.box = w.HBox(parts, layout=_fixed_layout(align_items="center"))
+        self.box.add_class("vdm-number")
         self.slider.observe(self._from_slider, names="value")
         self.text.observe(self._from_text, names="value")
 
     @property
     def value(self) -> float:
-        """Current value in display units."""
-        return self.text.value
+        """The value in use, in display units (the last one typed or slid that was accepted)."""
+        return self._value
 
     def si_value(self):
-        """Current value in SI units (an ``int`` for an integer control with a whole value)."""
-        value = self.text.value * self.to_si
+        """The value in use in SI units (an ``int`` for an integer control with a whole value)."""
+        value = self._value * self.to_si
         if self.integer and float(value).is_integer():
             return int(value)
         return value
 
     def set(self, value: float, *, notify: bool = False) -> None:
-        """Show ``value`` (display units) without calling ``apply`` unless ``notify``."""
-        self._busy = True
-        try:
-            self._widen(value)
-            self.slider.value = value
-            self.text.value = value
-            self.error.value = ""
-        finally:
-            self._busy = False
+        """Show ``value`` (display units) as the value in use, without calling ``apply`` unless ``notify``."""
+        previous = self._value
+        self._value = float(value)
+        self._show(self._value)
+        self.error.value = self._warning(self._value)
         if notify:
-            self._run()
+            self._run(previous)
 
     def show_error(self, message: str) -> None:
         self.error.value = error_html(message)
 
-    def _widen(self, value: float) -> None:
-        if math.isfinite(value):
-            if value > self.slider.max:
-                self.slider.max = value
-            if value < self.slider.min:
-                self.slider.min = value
+    def _warning(self, value: float) -> str:
+        low, high = self.slider.min, self.slider.max
+        if not math.isfinite(value) or low <= value <= high:
+            return ""
+        where = f" {self.usual}" if self.usual else ""
+        return (f'<span class="vdm-warning" style="{WARNING_STYLE}">⚠ {html.escape(format_number(value))} {html.escape(self.unit_text)} is outside the usual range'
+                f'{html.escape(where)}: {format_number(low)}–{format_number(high)} {html.escape(self.unit_text)}; taken as typed</span>')
+
+    def _show(self, value: float) -> None:
+        """Put ``value`` in the field and the slider (at its end if outside its range), with no callback."""
+        self._busy = True
+        try:
+            self.text.value = format_number(value)
+            if math.isfinite(value):
+                self.slider.value = min(max(value, self.slider.min), self.slider.max)
+        finally:
+            self._busy = False
 
     def _from_slider(self, change) -> None:
         if self._busy:
             return
-        self._busy = True
-        try:
-            self.text.value = change["new"]
-        finally:
-            self._busy = False
-        self._run()
+        previous = self._value
+        self._value = float(change["new"])
+        self._show(self._value)
+        self._run(previous)
 
     def _from_text(self, change) -> None:
         if self._busy:
             return
-        self._busy = True
         try:
-            self._widen(change["new"])
-            if math.isfinite(change["new"]):
-                self.slider.value = change["new"]
-        finally:
-            self._busy = False
-        self._run()
-
-    def _run(self) -> None:
-        if self._apply is None:
+            typed = parse_number(change["new"])
+        except ValueError as error:
+            self.show_error(f"{error}; the value in use is still {format_number(self._value)} {self.unit_text}")
+            self._show(self._value)
             return
+        previous = self._value
+        self._value = typed
+        self._show(typed)
+        self._run(previous)
 
-        @guarded(self.show_error)
+    def _run(self, previous: float) -> None:
+        """Apply the value in use; if the model refuses it, go back to ``previous`` and say why."""
+        if self.apply is None:
+            self.error.value = self._warning(self._value)
+            return
+        failed = []
+
+        @guarded(lambda text: failed.append(text))
         def apply():
-            self._apply(self.si_value())
-            self.error.value = ""
+            self.apply(self.si_value())
 
         apply()
+        if failed:
+            refused = self._value
+            self._value = previous
+            self._show(previous)
+            self.show_error(f"{failed[0]} (typed {format_number(refused)} {self.unit_text}; the value in use is still {format_number(previous)} {self.unit_text})")
+        else:
+            self.error.value = self._warning(self._value)
 
 
 def on_upload(upload: w.FileUpload, parse: Callable[[str, bytes], object], accept: Callable[[object, str], None], report: Callable[[str], None]) -> None:

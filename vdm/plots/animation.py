@@ -64,6 +64,17 @@ def frame_count(duration: float, fps: float, playback: float) -> int:
     return int(math.floor(duration * fps / playback + 1e-9)) + 1
 
 
+def checked_frame_count(ride_duration: float, playback: float, fps: float, max_time: float) -> int:
+    """Frames of an animation of a ``ride_duration`` [s] ride cut to ``max_time`` [s]; ``ValueError`` above :data:`MAX_FRAMES`."""
+    count = frame_count(min(max_time, ride_duration), fps, playback)
+    if count > MAX_FRAMES:
+        raise ValueError(
+            f"the animation would need {count} frames ({min(max_time, ride_duration):g} s at {fps:g} fps, {playback:g}x real time); "
+            f"at most {MAX_FRAMES} are allowed: lower fps or max_time, or raise the playback speed"
+        )
+    return count
+
+
 def drive(
     vehicle: Vehicle,
     response: TimeResponse,
@@ -110,13 +121,7 @@ def drive(
         A parameter out of range, or more than :data:`MAX_FRAMES` frames needed.
     """
     playback, exaggeration, fps, max_time = (positive(name, value) for name, value in (("playback", playback), ("exaggeration", exaggeration), ("fps", fps), ("max_time", max_time)))
-    duration = min(max_time, float(response.time[-1]))
-    count = frame_count(duration, fps, playback)
-    if count > MAX_FRAMES:
-        raise ValueError(
-            f"this animation needs {count} frames ({duration:g} s at {fps:g} fps, playback x{playback:g}); "
-            f"at most {MAX_FRAMES} are allowed: lower fps or max_time, or raise the playback speed"
-        )
+    count = checked_frame_count(float(response.time[-1]), playback, fps, max_time)
     times = np.arange(count) * playback / fps
     def sampled(result):
         return np.column_stack([np.interp(times, result.time, result.coordinates["q"][:, i]) for i in range(4)])

@@ -1,0 +1,110 @@
+"""A student's ordinary slips, in a real browser (Debian's Chromium, Playwright) against the
+Voila dashboard: each test reproduces a way the app once gave a wrong number without a word
+(issue "The dashboard as students use it", items 1-7) and checks it no longer does."""
+
+from __future__ import annotations
+
+import base64
+import json
+
+import pytest
+
+from servers import voila
+
+SETTLE_MS = 1500
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    with voila(log=tmp_path_factory.mktemp("voila") / "voila.log") as url:
+        yield url
+
+
+@pytest.fixture()
+def page(server, browser):
+    """A fresh dashboard (its own kernel) for each test, closed after it."""
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    page.errors = []
+    page.on("pageerror", lambda error: page.errors.append(str(error)))
+    page.goto(server, wait_until="commit", timeout=180_000)
+    page.wait_for_selector(".js-plotly-plot", timeout=180_000)
+    page.wait_for_selector(".vdm-table-ii", timeout=180_000)
+    yield page
+    page.close()
+
+
+def field(page, label: str):
+    """The text input of the number control labelled ``label``."""
+    return page.locator(f".vdm-number:has(span:text-is('{label}')) .widget-text input").first
+
+
+def message_beside(page, label: str) -> str:
+    return page.locator(f".vdm-number:has(span:text-is('{label}'))").first.inner_text()
+
+
+def type_in(page, label: str, text: str) -> None:
+    box = field(page, label)
+    box.fill(text)
+    box.press("Enter")
+    page.wait_for_timeout(SETTLE_MS)
+
+
+def saved_design(page) -> dict:
+    """The vehicle the "Save design (JSON)" link would download."""
+    href = page.locator("a[download='vdm-vehicle.json']").get_attribute("href")
+    return json.loads(base64.b64decode(href.split(",", 1)[1]))
+
+
+def open_tab(page, title: str) -> None:
+    page.locator(".lm-TabBar-tab", has_text=title).first.click()
+    page.wait_for_timeout(SETTLE_MS)
+
+
+def test_a_scroll_over_a_field_just_typed_in_changes_nothing(page):
+    damper = "c_sd damper / wheel"
+    type_in(page, damper, "250")
+    box = field(page, damper)
+    box.click()  # focused, as after typing
+    box.hover()
+    for _ in range(5):
+        page.mouse.wheel(0, -120)  # a student scrolling the page up with the pointer over the field
+        page.wait_for_timeout(100)
+    page.mouse.wheel(0, 240)
+    page.wait_for_timeout(SETTLE_MS)
+    assert field(page, damper).input_value() == "250"
+    assert saved_design(page)["front"]["damping"] == 250.0
+
+
+def test_a_decimal_comma_is_read_as_a_decimal_point(page):
+    type_in(page, "l_d CG to axle", "1,5")
+    assert field(page, "l_d CG to axle").input_value() == "1.5"
+    assert saved_design(page)["front"]["cg_distance"] == 1.5
+
+
+def test_an_implausible_value_is_taken_with_a_warning_and_the_slider_range_stays(page):
+    type_in(page, "m_v body (sprung) mass", "1e12")
+    assert "outside the usual range for a road vehicle: 200–5000 kg" in message_beside(page, "m_v body (sprung) mass")
+    assert saved_design(page)["mass"] == 1e12
+    handle = page.locator(".vdm-number:has(span:text-is('m_v body (sprung) mass')) .noUi-handle").first
+    assert float(handle.get_attribute("aria-valuemax")) == 5000.0
+
+
+def test_text_or_an_empty_field_reverts_and_says_why(page):
+    label = "m_v body (sprung) mass"
+    type_in(page, label, "heavy")
+    assert "'heavy' is not a number" in message_beside(page, label) and "the value in use is still 1500 kg" in message_beside(page, label)
+    assert field(page, label).input_value() == "1500"
+    type_in(page, label, "")
+    assert "the field is empty" in message_beside(page, label)
+    assert field(page, label).input_value() == "1500" and saved_design(page)["mass"] == 1500.0
+
+
+def test_beside_a_refused_speed_is_the_speed_in_use(page):
+    open_tab(page, "Time response")
+    type_in(page, "vehicle speed", "90")
+    row = message_beside(page, "vehicle speed")
+    assert "= 25.00 m/s" in row
+    type_in(page, "vehicle speed", "-5")
+    row = message_beside(page, "vehicle speed")
+    assert "speed must be a finite number > 0 m/s" in row and "= 25.00 m/s" in row
+    assert field(page, "vehicle speed").input_value() == "90"
