@@ -108,3 +108,63 @@ def test_beside_a_refused_speed_is_the_speed_in_use(page):
     row = message_beside(page, "vehicle speed")
     assert "speed must be a finite number > 0 m/s" in row and "= 25.00 m/s" in row
     assert field(page, "vehicle speed").input_value() == "90"
+
+
+LIVE_FIGURE = """() => {
+    // the shared live figure (a FigureWidget) as the browser holds it: its data and layout, comparable
+    const gd = [...document.querySelectorAll('.js-plotly-plot')].filter(e => e.offsetParent !== null && e.closest('.widget-box'))
+        .find(e => e.closest('.jupyter-widgets') && !e.closest('.widget-output'));
+    if (!gd || !gd.data) return null;
+    const clean = (value) => JSON.parse(JSON.stringify(value, (key, v) => {
+        if (key.startsWith('_') || key === 'uid' || key === 'datarevision') return undefined;
+        if (ArrayBuffer.isView(v)) return Array.from(v).map(x => Math.round(x * 1e4) / 1e4);
+        if (typeof v === 'number') return Math.round(v * 1e4) / 1e4;
+        return v;
+    }));
+    const layout = clean(gd.layout);
+    for (const axis of Object.keys(layout)) { if (/^[xy]axis\\d*$/.test(axis)) { delete layout[axis].range; delete layout[axis].autorange; } }
+    return {data: clean(gd.data.map(t => ({type: t.type, name: t.name, x: t.x, y: t.y, xaxis: t.xaxis, yaxis: t.yaxis}))), layout};
+}"""
+
+
+def live_figure(page, timeout_s: float = 60.0):
+    """The live figure once it has stopped changing (two reads a second apart equal)."""
+    import time
+
+    page.wait_for_function(f"() => ({LIVE_FIGURE})() !== null", timeout=60_000)
+    previous, deadline = None, time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        current = page.evaluate(LIVE_FIGURE)
+        if current == previous:
+            return current
+        previous = current
+        page.wait_for_timeout(1000)
+    raise AssertionError("the live figure kept changing")
+
+
+@pytest.mark.parametrize("order", [
+    ("Frequency response", "Ride quality"),
+    ("Time response", "Frequency response", "Ride quality"),
+    ("Ride quality", "Frequency response", "Time response"),
+    ("Frequency response", "Time response"),
+])
+def test_every_figure_equals_the_one_drawn_fresh_whatever_the_tab_order(server, browser, order):
+    """The live figure after visiting tabs in ``order`` equals the last tab's figure drawn on a fresh page."""
+    def fresh_page():
+        p = browser.new_page(viewport={"width": 1400, "height": 1000})
+        p.goto(server, wait_until="commit", timeout=180_000)
+        p.wait_for_selector(".vdm-table-ii", timeout=180_000)
+        return p
+
+    visited = fresh_page()
+    for title in order:
+        open_tab(visited, title)
+    after_tour = live_figure(visited)
+    visited.close()
+
+    fresh = fresh_page()
+    open_tab(fresh, order[-1])
+    drawn_fresh = live_figure(fresh)
+    fresh.close()
+    assert after_tour["data"] == drawn_fresh["data"]
+    assert after_tour["layout"] == drawn_fresh["layout"], sorted(set(after_tour["layout"]) ^ set(drawn_fresh["layout"]))

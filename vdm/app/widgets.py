@@ -288,6 +288,25 @@ def display_precision(values) -> np.ndarray:
     return np.asarray(values, dtype=np.float32)
 
 
+def _paths(layout: dict, prefix: str = "") -> set[str]:
+    """Every property path of a plotly layout (``"xaxis.type"``); lists (shapes, annotations) count as one."""
+    paths = set()
+    for key, value in layout.items():
+        path = prefix + key
+        paths |= _paths(value, path + ".") if isinstance(value, dict) and value else {path}
+    return paths
+
+
+def _absent_prefix(path: str, layout: dict) -> str:
+    """The shortest prefix of ``path`` missing from ``layout``: a whole ``xaxis2``, not its ``xaxis2.title``."""
+    parts, node = path.split("."), layout
+    for depth, key in enumerate(parts):
+        if not isinstance(node, dict) or key not in node:
+            return ".".join(parts[:depth + 1])
+        node = node[key]
+    return path
+
+
 class SharedFigure:
     """One live ``FigureWidget`` that several screens take turns to draw into.
 
@@ -357,8 +376,15 @@ class SharedFigure:
                 for trace in figure.data:
                     trace.x, trace.y = display_precision(trace.x), display_precision(trace.y)
                 widget.add_traces(list(figure.data))
-            if layout != self._layout or self.owner is not owner:
-                widget.layout = figure.layout
-                self._layout = layout
+        if layout != self._layout or self.owner is not owner:
+            if self._layout is not None:
+                # Assigning a layout sends only the new one: what the old one had and the new lacks (a second
+                # subplot's axes, shapes, a log axis) would stay in the browser. Remove it there first, once
+                # the traces that used it are gone (else plotly.js writes an axis type back).
+                stale = sorted({_absent_prefix(path, layout) for path in _paths(self._layout) - _paths(layout)})
+                if stale:
+                    widget.plotly_relayout({path: None for path in stale})
+            widget.layout = figure.layout
+            self._layout = layout
         self._styles = specs
         self.owner, self.key = owner, key
