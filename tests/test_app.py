@@ -127,12 +127,14 @@ def test_presets_reset_and_json_round_trip(dashboard):
     assert dashboard.session.vehicle == vdm.presets.suv()
     assert vehicle_screen.controls[("front", "spring_stiffness")].value == pytest.approx(29.4)
     vehicle_screen.controls[("body", "mass")].text.value = "2500.0"
+    assert vehicle_screen.preset.value == "custom" and vehicle_screen.preset.label == "custom (changed from SUV)"
     vehicle_screen.reset.click()
-    assert dashboard.session.vehicle == vdm.presets.suv()
+    assert dashboard.session.vehicle == vdm.presets.suv() and vehicle_screen.preset.value == "suv"
     assert "data:application/json;base64," in vehicle_screen.download.value
     content = vdm.presets.light_truck().to_json().encode()
     vehicle_screen.upload.value = upload("truck.json", content)
     assert dashboard.session.vehicle == vdm.presets.light_truck()
+    assert vehicle_screen.preset.value == "custom" and vehicle_screen.preset.label == "custom: truck.json"  # not "SUV"
     bad = b'{"mass": 1}'
     vehicle_screen.upload.value = upload("bad.json", bad)
     assert "bad.json" in vehicle_screen.file_message.value and "missing" in vehicle_screen.file_message.value
@@ -244,12 +246,14 @@ def test_ride_quality_screen_numbers_and_map_click(dashboard):
 
     ride_screen = screen(dashboard, "Ride quality")
     vehicle = dashboard.session.vehicle
-    analysis = ride.random_response(vehicle, roads.iso8608("C"), dashboard.session.speed)
+    road = dashboard.session.road  # one road for the whole app: the Track's (the paper's Gillespie track)
+    assert hasattr(road, "psd") and "Gillespie" in ride_screen.road_note.value
+    analysis = ride.random_response(vehicle, road, dashboard.session.speed)
     assert f"{ride.weighted_rms(analysis, vehicle):.3f} m/s²" in ride_screen.numbers.value
     assert f"{ride.road_holding(analysis, vehicle).front.ratio:.3f}" in ride_screen.numbers.value
     from vdm.app.session import SWEEP_DAMPERS, SWEEP_SPRINGS
 
-    grid = ride.sweep(vehicle, roads.iso8608("C"), dashboard.session.speed, SWEEP_SPRINGS, SWEEP_DAMPERS)
+    grid = ride.sweep(vehicle, road, dashboard.session.speed, SWEEP_SPRINGS, SWEEP_DAMPERS)
     assert_shown(ride_screen.figure.data[0].x, grid.comfort.ravel())
 
     class Points:
@@ -262,6 +266,25 @@ def test_ride_quality_screen_numbers_and_map_click(dashboard):
     assert vehicle_screen.controls[("front", "spring_stiffness")].value == pytest.approx(loaded.front.spring_stiffness / 1000, rel=1e-6)
     screen(dashboard, "Ride quality")
     assert_shown(ride_screen.figure.data[0].x, grid.comfort.ravel())  # the map stays around the design it was made for
+
+
+def test_ride_quality_rides_the_tracks_road_or_says_why_not(dashboard):
+    from vdm import ride
+
+    ride_screen = screen(dashboard, "Ride quality")
+    track = screen(dashboard, "Track")
+    track.kind.value = "iso8608"
+    track.road_class.value = "D"
+    ride_screen = screen(dashboard, "Ride quality")
+    assert "ISO 8608 class D" in ride_screen.road_note.value and "72 km/h" in ride_screen.road_note.value
+    a_w = ride.weighted_rms(ride.random_response(dashboard.session.vehicle, dashboard.session.road, dashboard.session.speed), dashboard.session.vehicle)
+    assert f"{a_w:.3f} m/s²" in ride_screen.numbers.value
+    track = screen(dashboard, "Track")
+    track.kind.value = "bump"
+    ride_screen = screen(dashboard, "Ride quality")
+    assert "not a random road" in ride_screen.road_note.value and "ISO 8608 class C" in ride_screen.road_note.value
+    ride_screen.road_choice.value = "E"
+    assert "ISO 8608 class E" in ride_screen.road_note.value and "not a random road" not in ride_screen.road_note.value
 
 
 def test_pinned_baseline_is_drawn_on_the_screens(dashboard):
@@ -290,3 +313,22 @@ def test_track_screen_shows_the_iri(dashboard):
     road = dashboard.session.road
     x = np.arange(0.0, road.length, 0.05)
     assert f"IRI {ride.iri(x, road(x)):.2f} m/km" in track.summary.value
+
+
+def test_a_wheel_leaving_the_road_is_said_on_the_figure_and_in_the_table(dashboard):
+    from vdm import ride
+
+    track = screen(dashboard, "Track")
+    track.kind.value = "bump"
+    track.controls["bump"]["height"].text.value = "150"  # mm, a kerb at speed
+    time_screen = screen(dashboard, "Time response")
+    time_screen.outputs.value = ("body", "front_tire_force")
+    contacts = ride.tensile_tyre_contact(dashboard.session.time_response(), dashboard.session.vehicle)
+    assert contacts.front.first_time is not None
+    assert f"the front wheel would leave the road from {contacts.front.first_time:.2f} s" in time_screen.lift_off.value
+    assert "wheel leaves the road" in time_screen.figure.layout.title.text
+    assert "wheel leaves the road from" in time_screen.stats.value
+    track = screen(dashboard, "Track")
+    track.controls["bump"]["height"].text.value = "5"
+    time_screen = screen(dashboard, "Time response")
+    assert time_screen.lift_off.value == "" and not time_screen.figure.layout.title.text

@@ -168,3 +168,60 @@ def test_every_figure_equals_the_one_drawn_fresh_whatever_the_tab_order(server, 
     fresh.close()
     assert after_tour["data"] == drawn_fresh["data"]
     assert after_tour["layout"] == drawn_fresh["layout"], sorted(set(after_tour["layout"]) ^ set(drawn_fresh["layout"]))
+
+
+def choose(page, description: str, option: str) -> None:
+    page.locator(f".widget-dropdown:visible:has(label:text-is('{description}')) select").first.select_option(label=option)
+    page.wait_for_timeout(SETTLE_MS)
+
+
+def panel_text(page) -> str:
+    """What the page shows (hidden tabs are not rendered text)."""
+    return page.inner_text("body")
+
+
+def test_one_road_everywhere_and_every_result_says_which(page):
+    open_tab(page, "Track")
+    choose(page, "Road", "ISO 8608 class")
+    choose(page, "ISO class", "D")
+    open_tab(page, "Ride quality")
+    page.wait_for_function("() => document.body.innerText.includes('ISO 8608 class D at 72 km/h')", timeout=60_000)
+    text = panel_text(page)
+    assert "ISO 8608 class C" not in text
+    open_tab(page, "Time response")
+    page.wait_for_function("() => document.body.innerText.includes('on ISO 8608 class D at 72 km/h')", timeout=60_000)
+
+
+def test_after_loading_a_file_the_preset_says_custom(page, tmp_path):
+    import vdm
+
+    path = tmp_path / "truck.json"
+    path.write_text(vdm.presets.light_truck().to_json())
+    with page.expect_file_chooser() as chooser:  # ipywidgets makes its file input on the click
+        page.locator("button.widget-upload", has_text="Load JSON").click()
+    chooser.value.set_files(str(path))
+    page.wait_for_timeout(3 * SETTLE_MS)
+    preset = page.locator(".widget-dropdown:has(label:text-is('Preset')) select").first
+    assert preset.evaluate("(s) => s.options[s.selectedIndex].text").replace("\xa0", " ") == "custom: truck.json"
+
+
+def test_pausing_an_animation_is_no_page_error_and_no_share_button(page):
+    open_tab(page, "Modes")
+    figure = page.locator(".js-plotly-plot:visible").first
+    figure.locator(".updatemenu-button", has_text="Play").click()
+    page.wait_for_timeout(700)
+    figure.locator(".updatemenu-button", has_text="Pause").click()
+    page.wait_for_timeout(SETTLE_MS)
+    assert page.errors == []
+    figure.hover()
+    titles = figure.locator(".modebar-btn").evaluate_all("(buttons) => buttons.map(b => b.getAttribute('data-title'))")
+    assert "Download plot as a PNG" in titles and not any("Share" in (t or "") for t in titles)
+
+
+def test_a_wheel_leaving_the_road_is_said(page):
+    open_tab(page, "Track")
+    choose(page, "Road", "Bump")
+    type_in(page, "bump height", "150")
+    open_tab(page, "Time response")
+    page.wait_for_function("() => document.body.innerText.includes('would leave the road')", timeout=60_000)
+    assert "wheel leaves the road" in page.locator(".js-plotly-plot:visible .gtitle").first.text_content()

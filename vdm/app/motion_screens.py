@@ -37,7 +37,7 @@ class AnimationScreen(Screen):
         self._worker: threading.Thread | None = None
         controls = [self.playback, self.exaggeration, self.fps, self.max_time]
         self._controls = controls
-        info = w.HTML(f"<small>Uses the Time response screen's ride (speed, steady state or transient). At most {MAX_FRAMES} frames.</small>")
+        info = self.info = w.HTML()
         return [w.VBox([c.box for c in controls]), info, self.message, self.progress, self.figure]
 
     def _options(self) -> dict:
@@ -55,6 +55,9 @@ class AnimationScreen(Screen):
         session = self.session
         options = self._options()
         response = session.time_response()
+        kind = "steady state" if response.kind == "steady_state" else "transient from rest"
+        self.info.value = (f"<small>The Time response screen's ride: {kind} on {html.escape(response.road_name)} at {3.6 * response.speed:.4g} km/h. "
+                           f"At most {MAX_FRAMES} frames.</small>")
         duration = min(options["max_time"], float(response.time[-1]))
         count = frame_count(duration, options["fps"], options["playback"]) if all(v > 0 for v in options.values()) else 0
         vehicle, road, baseline = session.vehicle, session.road, session.baseline

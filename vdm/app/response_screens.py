@@ -12,13 +12,14 @@ import html
 import ipywidgets as w
 import plotly.graph_objects as go
 
+from .. import ride
 from ..outputs import OUTPUT_NAMES, output, unit
 from ..plots import frequency_response, time_response
 from ..plots.responses import frequency_series, time_series
 from ..plots.theme import output_label
 from ..validation import check_speed, positive
 from .screen import Screen
-from .widgets import NumberControl, SharedFigure
+from .widgets import NumberControl, SharedFigure, error_html
 
 QUANTITY_OPTIONS = [("displacement", "displacement"), ("velocity", "velocity"), ("acceleration", "acceleration")]
 
@@ -76,9 +77,10 @@ class TimeScreen(ResponseScreen):
         for control in (self.outputs, self.quantity, self.against):
             control.observe(lambda _: self.refresh(), names="value")
         self.note = w.HTML()
+        self.lift_off = w.HTML()
         self.stats = w.HTML()
         left = w.VBox([self.speed.box, self.mode, self.duration.box, self.quantity, self.against, self.note])
-        return [w.HBox([left, self.outputs], layout=w.Layout(flex_flow="row wrap")), self.message, self.stats]
+        return [w.HBox([left, self.outputs], layout=w.Layout(flex_flow="row wrap")), self.message, self.lift_off, self.stats]
 
     @staticmethod
     def _duration(value):
@@ -93,14 +95,30 @@ class TimeScreen(ResponseScreen):
         else:
             self.note.value = ""
         baseline = session.time_response(session.baseline) if session.baseline is not None else None
+        contacts = ride.tensile_tyre_contact(response, session.vehicle)
+        self.lift_off.value = error_html(lift_off_warning(contacts))
         options = dict(quantity=self.quantity.value, against=self.against.value, baseline=baseline)
-        key = (tuple(outputs), options["quantity"], options["against"], response.kind, baseline is not None)
-        self.draw(key, time_series(response, outputs, **options), lambda: time_response(response, outputs, **options))
-        self.stats.value = stats_html(response, outputs, self.quantity.value, baseline)
+        lifted = [side for side, c in (("front", contacts.front), ("rear", contacts.rear)) if c.first_time is not None]
+        title = f"⚠ {' and '.join(lifted)} wheel leaves the road: not physical there (the linear tyre pulls)" if lifted else None
+        key = (tuple(outputs), options["quantity"], options["against"], response.kind, baseline is not None, title)
+        self.draw(key, time_series(response, outputs, **options), lambda: time_response(response, outputs, title=title, **options))
+        self.stats.value = stats_html(response, outputs, self.quantity.value, baseline, contacts=contacts)
 
 
-def stats_html(response, outputs, quantity, baseline=None) -> str:
-    """RMS and peak of each shown output, in SI units (and the baseline's, if pinned)."""
+def lift_off_warning(contacts) -> str:
+    """Words for a ride whose linear tyre would pull on the road (``vdm.ride.tensile_tyre_contact``); "" if none does."""
+    parts = []
+    for side, contact in (("front", contacts.front), ("rear", contacts.rear)):
+        if contact.first_time is not None:
+            parts.append(f"the {side} wheel would leave the road from {contact.first_time:.2f} s ({100 * contact.fraction:.1f} % of the time)")
+    if not parts:
+        return ""
+    return ("; ".join(parts) + ": its dynamic tyre force exceeds the static wheel load, and the linear model "
+            "keeps the tyre attached (pulling on the road), so the results there are not physical")
+
+
+def stats_html(response, outputs, quantity, baseline=None, contacts=None) -> str:
+    """RMS and peak of each shown output, in SI units (and the baseline's, if pinned); tyre lift-off from ``contacts``."""
 
     rows = []
     for name in outputs:
@@ -110,8 +128,12 @@ def stats_html(response, outputs, quantity, baseline=None) -> str:
         if baseline is not None:
             base = baseline.statistics(name, q)
             extra = f"<td>{base.rms:.4g}</td><td>{base.peak:.4g}</td>"
-        rows.append(f"<tr><td>{html.escape(output_label(name))}</td><td>{stats.rms:.4g}</td><td>{stats.peak:.4g}</td>{extra}<td>{unit(name, q)}</td></tr>")
-    kind = "steady state" if response.kind == "steady_state" else "transient from rest"
+        note = ""
+        if contacts is not None and name in ("front_tire_force", "rear_tire_force"):
+            contact = contacts.front if name.startswith("front") else contacts.rear
+            note = f" <span style='color:#b00020'>⚠ wheel leaves the road from {contact.first_time:.2f} s</span>" if contact.first_time is not None else ""
+        rows.append(f"<tr><td>{html.escape(output_label(name))}{note}</td><td>{stats.rms:.4g}</td><td>{stats.peak:.4g}</td>{extra}<td>{unit(name, q)}</td></tr>")
+    kind = ("steady state" if response.kind == "steady_state" else "transient from rest") + f" on {html.escape(response.road_name)} at {3.6 * response.speed:.4g} km/h"
     head = "<th>baseline RMS</th><th>baseline peak</th>" if baseline is not None else ""
     return (
         f"<table class='vdm-stats' style='font-size:13px'><tr><th style='text-align:left'>{kind}, {response.time[-1]:.2f} s</th><th>RMS</th><th>peak</th>{head}<th>unit</th></tr>"
@@ -170,4 +192,7 @@ class FrequencyScreen(ResponseScreen):
         dropped = [n for n in self.outputs.value if n not in outputs]
         note = f"<br><small>forces are shown only for quantity 'displacement' (their value): {', '.join(dropped)} left out</small>" if dropped else ""
         listing = ", ".join(f"{f:.2f}" for f in modes.natural_frequency_hz)
-        self.peaks.value = f"<small>natural frequencies [Hz]: {listing}<br>amplitude peaks [Hz] — " + "; ".join(rows) + f"</small>{note}"
+        label = dict((value, text) for text, value in EXCITATION_OPTIONS)[self.excitation.value]
+        condition = f"{label} at {3.6 * self.session.speed:.4g} km/h" if self.excitation.value == "road" else label
+        self.peaks.value = (f"<small>input: {html.escape(condition)}, 1 m amplitude<br>natural frequencies [Hz]: {listing}<br>amplitude peaks [Hz] — "
+                            + "; ".join(rows) + f"</small>{note}")

@@ -12,18 +12,20 @@ from .. import ride
 from ..plots import ride_psd, trade_off
 from ..validation import positive
 from .response_screens import ResponseScreen
-from .widgets import NumberControl, guarded, show_figure
+from .widgets import NumberControl, error_html, guarded, show_figure
 
 
 class RideScreen(ResponseScreen):
     """Numbers with their ISO band and rule-of-thumb verdicts, PSDs, and the trade-off map."""
 
     title = "Ride quality"
-    depends_on = frozenset({"vehicle", "speed", "baseline"})
+    depends_on = frozenset({"vehicle", "road", "speed", "baseline"})
 
     def build(self):
-        self.road_class = w.Dropdown(options=[(f"ISO 8608 class {c}", c) for c in "ABCDEFGH"], value="C", description="road")
-        self.road_class.observe(lambda _: self.refresh(), names="value")
+        self.road_choice = w.Dropdown(options=[("the Track's road", "track")] + [(f"ISO 8608 class {c}", c) for c in "ABCDEFGH"], value="track", description="road",
+                                      layout=w.Layout(width="300px"))
+        self.road_choice.observe(lambda _: self.refresh(), names="value")
+        self.road_note = w.HTML()
         self.travel = NumberControl("available suspension travel", "mm", 100, 20, 300, 5, to_si=1e-3, apply=self._travel)
         self.numbers = w.HTML()
         self.checks = w.HTML()
@@ -32,31 +34,37 @@ class RideScreen(ResponseScreen):
         self._loading_from_map = False
         help_text = w.HTML("<small>The map (below the tabs) sweeps both axles' springs ×0.5–2 and dampers ×0.5–4 around the design "
                            "last set on the Vehicle screen; click a point to load that design.</small>")
-        return [w.HBox([self.road_class, self.speed.box]), self.travel.box, self.message, w.HBox([self.numbers, self.checks], layout=w.Layout(flex_flow="row wrap")), help_text, self.psd]
+        return [w.HBox([self.road_choice, self.speed.box], layout=w.Layout(flex_flow="row wrap")), self.road_note, self.travel.box, self.message, w.HBox([self.numbers, self.checks], layout=w.Layout(flex_flow="row wrap")), help_text, self.psd]
 
     def _travel(self, value):
         positive("travel", value, "m")
         self.refresh()
 
     def render(self) -> None:
-        session, road_class = self.session, self.road_class.value
+        session = self.session
         vehicle = session.vehicle
         if not self._loading_from_map or self.reference is None:
             self.reference = vehicle
         self._loading_from_map = False
-        response = session.random_response(road_class)
+        road, why = session.random_road(self.road_choice.value)
+        condition = f"{road.name} at {3.6 * session.speed:.4g} km/h"
+        if why:
+            self.road_note.value = error_html(f"Ride quality needs a random road: {why}. Showing {road.name}; choose a road class here or a spectral road on the Track screen.")
+        else:
+            self.road_note.value = f"<small>all results below are for <b>{html.escape(condition)}</b></small>"
+        response = session.random_response(road)
         baseline = session.baseline
-        baseline_response = session.random_response(road_class, baseline) if baseline is not None else None
-        self.numbers.value = numbers_html(vehicle, response, self.travel.si_value(), baseline, baseline_response)
+        baseline_response = session.random_response(road, baseline) if baseline is not None else None
+        self.numbers.value = numbers_html(vehicle, response, self.travel.si_value(), baseline, baseline_response, condition)
         self.checks.value = checks_html(ride.flat_ride(vehicle))
-        show_figure(self.psd, ride_psd(response, vehicle, baseline=baseline_response, baseline_vehicle=baseline, height=560))
+        show_figure(self.psd, ride_psd(response, vehicle, baseline=baseline_response, baseline_vehicle=baseline, height=560, title=f"response PSDs on {condition}"))
 
-        grid = session.sweep(road_class, self.reference)
+        grid = session.sweep(road, self.reference)
 
         current = ride.measures(response, vehicle)
         pinned = ride.measures(baseline_response, baseline) if baseline is not None else None
         key = None  # the markers move with every change: always a full draw (cheap: 3 traces)
-        self.draw(key, [], lambda: trade_off(grid, current=current, baseline=pinned))
+        self.draw(key, [], lambda: trade_off(grid, current=current, baseline=pinned, title=f"trade-off map on {condition}"))
         self.grid = grid
         self.figure.data[0].on_click(self._clicked)
 
@@ -68,9 +76,9 @@ class RideScreen(ResponseScreen):
         guarded(lambda text: self.report(f"could not load that design: {text}"))(self.session.update)(vehicle=self.grid.design(self.reference, i, j))
 
 
-def numbers_html(vehicle, response, travel, baseline=None, baseline_response=None) -> str:
-    """Comfort, road holding and working space with their ISO band / verdict (and the baseline's)."""
-    rows = []
+def numbers_html(vehicle, response, travel, baseline=None, baseline_response=None, condition: str = "") -> str:
+    """Comfort, road holding and working space with their ISO band / verdict (and the baseline's), on ``condition`` (road and speed)."""
+    rows = [f"<tr><th colspan=3 style='text-align:left'>on {html.escape(condition)}</th></tr>"] if condition else []
     for label, car, result in (("this design", vehicle, response), ("baseline", baseline, baseline_response)):
         if car is None:
             continue

@@ -99,15 +99,28 @@ class Session:
         grid = np.linspace(0.0, max_frequency, FREQUENCY_POINTS)
         return self._cached(key, lambda: frequency_response(vehicle, grid, excitation, speed=speed))
 
-    def random_response(self, road_class: str, vehicle: Vehicle | None = None) -> RandomResponse:
-        vehicle = vehicle or self.vehicle
-        road = roads.iso8608(road_class)
-        return self._cached(("random", vehicle, road_class, self.speed), lambda: random_response(vehicle, road, self.speed))
+    def random_road(self, choice: str = "track"):
+        """The random road of the ride analysis, and why the Track's is not used (or None).
 
-    def sweep(self, road_class: str, reference: Vehicle) -> Sweep:
-        """Comfort, road holding and working space over springs x dampers scaled around ``reference``."""
-        road = roads.iso8608(road_class)
-        return self._cached(("sweep", reference, road_class, self.speed), lambda: sweep(reference, road, self.speed, SWEEP_SPRINGS, SWEEP_DAMPERS))
+        ``choice`` is ``"track"`` (the Track screen's road, the default: one road
+        for the whole app) or an ISO 8608 class letter. A Track road with no PSD
+        (an event, a sine, a measured profile) cannot be analysed as a random
+        road: ISO 8608 class C is used and the reason returned.
+        """
+        if choice != "track":
+            return roads.iso8608(choice), None
+        if hasattr(self.road, "psd"):
+            return self.road, None
+        return roads.iso8608("C"), f"the Track's road ({self.road.name}) is not a random road with a PSD"
+
+    def random_response(self, road, vehicle: Vehicle | None = None) -> RandomResponse:
+        """The response PSDs of ``vehicle`` (default the current one) on the random ``road`` at the current speed."""
+        vehicle = vehicle or self.vehicle
+        return self._cached(("random", vehicle, road, self.speed), lambda: random_response(vehicle, road, self.speed))
+
+    def sweep(self, road, reference: Vehicle) -> Sweep:
+        """Comfort, road holding and working space over springs x dampers scaled around ``reference``, on ``road``."""
+        return self._cached(("sweep", reference, road, self.speed), lambda: sweep(reference, road, self.speed, SWEEP_SPRINGS, SWEEP_DAMPERS))
 
     @property
     def road_is_harmonic(self) -> bool:

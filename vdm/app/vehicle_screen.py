@@ -49,6 +49,9 @@ SYMBOLS = {
     "front": dict(l="l_d", m="m_d", ks="k_sd", cs="c_sd", k="k_d", r="r_d", s="s_d"),
     "rear": dict(l="l_t", m="m_t", ks="k_st", cs="c_st", k="k_t", r="r_r", s="s_r"),
 }
+#: The preset drop-down's entry for a design that is no preset.
+CUSTOM = "custom"
+
 PRESET_LABELS = {
     "paper": "Paper (reproduces Table II)",
     "paper-as-printed": "Paper, Table I as printed",
@@ -84,10 +87,13 @@ class VehicleScreen(Screen):
         super().__init__(session)
         self.make_link = make_link  # () -> (query string, note or None); None: no link button
         self.source_note = ""
+        self.preset_key = "paper"  # the preset last chosen (the dashboard opens on the paper's car)
+        self.custom_source = ""  # where a design that is no preset came from ("truck.json")
+        self._showing_preset = False
 
     def note_source(self, text: str) -> None:
         """Say where the shown design came from (a link, a file)."""
-        self.source_note = text
+        self.source_note = self.custom_source = text
         if self.built:
             self.file_message.value = f"<small>{html.escape(text)}</small>"
 
@@ -107,10 +113,10 @@ class VehicleScreen(Screen):
             sections.append(w.HTML(f"<b>{heading}</b>"))
             sections.extend(rows)
 
-        self.preset = w.Dropdown(options=[(label, key) for key, label in PRESET_LABELS.items()], value="paper", description="Preset", layout=w.Layout(width="330px"))
-        self.preset.observe(lambda change: self._load(presets.get(change["new"])), names="value")
-        self.reset = w.Button(description="Reset", tooltip="back to the selected preset", icon="")
-        self.reset.on_click(lambda _: self._load(presets.get(self.preset.value)))
+        self.preset = w.Dropdown(options=self._preset_options("custom design"), value="paper", description="Preset", layout=w.Layout(width="330px"))
+        self.preset.observe(self._preset_chosen, names="value")
+        self.reset = w.Button(description="Reset", tooltip="back to the last preset chosen", icon="")
+        self.reset.on_click(lambda _: self._choose_preset(self.preset_key))
         self.download = w.HTML()
         self.upload = w.FileUpload(accept=".json", multiple=False, description="Load JSON")
         on_upload(self.upload, lambda _name, content: Vehicle.from_json(content), self._loaded_file,
@@ -163,8 +169,37 @@ class VehicleScreen(Screen):
         self.file_message.value = ""
 
     def _loaded_file(self, vehicle: Vehicle, name: str) -> None:
+        self.custom_source = name
         self._load(vehicle)
         self.file_message.value = f"<small>loaded {html.escape(name)}</small>"
+
+    # ------------------------------------------------------------ presets
+    @staticmethod
+    def _preset_options(custom_label: str) -> list[tuple[str, str]]:
+        return [(label, key) for key, label in PRESET_LABELS.items()] + [(custom_label, CUSTOM)]
+
+    def _preset_chosen(self, change) -> None:
+        if not self._showing_preset and change["new"] != CUSTOM:
+            self._choose_preset(change["new"])
+
+    def _choose_preset(self, key: str) -> None:
+        self.preset_key, self.custom_source = key, ""
+        self._load(presets.get(key))
+
+    def _show_preset(self, vehicle: Vehicle) -> None:
+        """The preset drop-down names the preset the design is, or says it is a custom design and from where."""
+        if vehicle == presets.get(self.preset_key):
+            key, custom = self.preset_key, "custom design"
+        else:
+            key = CUSTOM
+            custom = f"custom: {self.custom_source}" if self.custom_source else f"custom (changed from {PRESET_LABELS[self.preset_key]})"
+        self._showing_preset = True
+        try:
+            if self.preset.options[-1][0] != custom:
+                self.preset.options = self._preset_options(custom)
+            self.preset.value = key
+        finally:
+            self._showing_preset = False
 
     def _show_link(self) -> None:
         query, why = self.make_link()
@@ -179,6 +214,7 @@ class VehicleScreen(Screen):
     def render(self) -> None:
         vehicle = self.session.vehicle
         self._show_values(vehicle)  # the design may have come from elsewhere (the trade-off map)
+        self._show_preset(vehicle)
         show_figure(self.figure, schematic(vehicle, baseline=self.session.baseline, height=380))
         statics = self.session.statics()
         self.table.value = table_html(table_ii(vehicle, self.session.modes(), statics), statics)

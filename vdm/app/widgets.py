@@ -263,10 +263,16 @@ def on_upload(upload: w.FileUpload, parse: Callable[[str, bytes], object], accep
     upload.observe(changed, names="value")
 
 
+#: plotly's configuration of every figure: no logo, and no "Share chart" button (the JupyterLab renderer
+#: turns plotly's send-to-cloud button on; the app is offline and read-only). PNG download stays.
+FIGURE_CONFIG = {"displaylogo": False, "responsive": True, "showSendToCloud": False, "showEditInChartStudio": False,
+                 "modeBarButtonsToRemove": ["sendDataToCloud", "editInChartStudio"], "toImageButtonOptions": {"format": "png", "scale": 2}}
+
+
 def figure_bundle(figure: go.Figure) -> dict:
     """A display_data output of a plain figure, rendered by plotly's mime renderer (offline)."""
     spec = json.loads(figure.to_json())
-    spec["config"] = {"displaylogo": False, "responsive": True}
+    spec["config"] = FIGURE_CONFIG
     return {"output_type": "display_data", "data": {"application/vnd.plotly.v1+json": spec, "text/plain": "<plotly figure>"}, "metadata": {}}
 
 
@@ -331,6 +337,7 @@ class SharedFigure:
         """The FigureWidget, created on first use (its bundle is sent to the page then)."""
         if self._widget is None:
             self._widget = go.FigureWidget()
+            self._widget._config = FIGURE_CONFIG  # plotly's FigureWidget takes its plotly.js config from this synced trait
             self.box.children = (self._widget,)
         return self._widget
 

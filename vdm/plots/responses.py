@@ -132,6 +132,7 @@ def time_response(
     against: str = "time",
     baseline: TimeResponse | None = None,
     height: int | None = None,
+    title: str | None = None,
 ) -> go.Figure:
     """The chosen outputs against time (or distance), one row per kind of unit.
 
@@ -150,6 +151,8 @@ def time_response(
         Horizontal axis: time [s] or distance of the front axle [m].
     baseline : TimeResponse, optional
         A pinned design's response, drawn faintly.
+    title : str, optional
+        Shown above the legend (the screen's warnings: a wheel leaving the road).
     """
     if against not in ("time", "distance"):
         raise ValueError(f"against must be 'time' or 'distance', got {against!r}")
@@ -182,4 +185,4 @@ def time_response(
     for row, kind in enumerate(kinds, start=1):
         figure.update_yaxes(title_text=titles[kind], row=row, col=1)
     figure.update_xaxes(title_text="time [s]" if against == "time" else "distance of front axle [m]", row=len(kinds), col=1)
-    return apply_theme(figure, height=height or 220 + 170 * len(kinds))
+    return apply_theme(figure, height=(height or 220 + 170 * len(kinds)) + (70 if title else 0), title=title)

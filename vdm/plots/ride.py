@@ -11,7 +11,7 @@ from ..ride import RandomResponse, RideMeasures, Sweep, seat_position, weighting
 from .theme import BASELINE_OPACITY, OUTPUT_COLOURS, apply_theme, output_label
 
 
-def ride_psd(response: RandomResponse, vehicle: Vehicle, *, baseline: RandomResponse | None = None, baseline_vehicle: Vehicle | None = None, height: int = 620) -> go.Figure:
+def ride_psd(response: RandomResponse, vehicle: Vehicle, *, baseline: RandomResponse | None = None, baseline_vehicle: Vehicle | None = None, height: int = 620, title: str | None = None) -> go.Figure:
     """Response PSDs on log axes: Wk-weighted seat acceleration, tyre forces, suspension deflections.
 
     Units: (m/s^2)^2/Hz, N^2/Hz, m^2/Hz against frequency [Hz].
@@ -34,10 +34,10 @@ def ride_psd(response: RandomResponse, vehicle: Vehicle, *, baseline: RandomResp
     figure.update_xaxes(title_text="frequency [Hz]", row=3, col=1)
     for row, title in ((1, "a_w PSD [(m/s²)²/Hz]"), (2, "tyre force PSD [N²/Hz]"), (3, "susp. defl. PSD [m²/Hz]")):
         figure.update_yaxes(type="log", title_text=title, exponentformat="power", row=row, col=1)
-    return apply_theme(figure, height=height)
+    return apply_theme(figure, height=height, title=title)
 
 
-def trade_off(sweep: Sweep, *, current: RideMeasures | None = None, baseline: RideMeasures | None = None, height: int = 520) -> go.Figure:
+def trade_off(sweep: Sweep, *, current: RideMeasures | None = None, baseline: RideMeasures | None = None, height: int = 520, title: str | None = None) -> go.Figure:
     """Comfort against road holding over a spring x damper sweep, working space as colour.
 
     Parameters
@@ -59,4 +59,4 @@ def trade_off(sweep: Sweep, *, current: RideMeasures | None = None, baseline: Ri
             figure.add_trace(go.Scatter(x=[point.comfort], y=[point.road_holding], mode="markers", name=name, marker=dict(symbol=symbol, size=16, color=colour, line=dict(width=2, color=colour)), hovertemplate=f"{name}<br>a_w %{{x:.3f}} m/s²<br>%{{y:.3f}}<extra></extra>"))
     figure.update_xaxes(title_text="comfort: Wk-weighted RMS seat acceleration a_w [m/s²] (lower is better)")
     figure.update_yaxes(title_text="road holding: RMS dynamic tyre load / static load (lower is better)")
-    return apply_theme(figure, height=height)
+    return apply_theme(figure, height=height, title=title)

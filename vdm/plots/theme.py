@@ -28,12 +28,12 @@ def apply_theme(figure: go.Figure, *, height: int | None = None, title: str | No
     figure.update_layout(
         template="plotly_white",
         font=dict(family="Helvetica, Arial, sans-serif", size=13),
-        margin=dict(l=60, r=20, t=50 if title else 20, b=50),
+        margin=dict(l=60, r=20, t=90 if title else 20, b=50),  # a title above the legend row, never on it
         legend=dict(orientation="h", yanchor="bottom", y=1.02, xanchor="left", x=0),
         hovermode="closest",
     )
     if height:
         figure.update_layout(height=height)
     if title:
-        figure.update_layout(title=dict(text=title, x=0.01, font=dict(size=15)))
+        figure.update_layout(title=dict(text=title, x=0.01, y=0.99, yref="container", yanchor="top", font=dict(size=15)))
     return figure
