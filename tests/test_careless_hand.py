@@ -225,3 +225,35 @@ def test_a_wheel_leaving_the_road_is_said(page):
     open_tab(page, "Time response")
     page.wait_for_function("() => document.body.innerText.includes('would leave the road')", timeout=60_000)
     assert "wheel leaves the road" in page.locator(".js-plotly-plot:visible .gtitle").first.text_content()
+
+
+CONTRAST = """(element) => {
+    // WCAG 2 contrast ratio of an element's text colour against the first opaque background behind it
+    const rgb = (text) => text.match(/[\\d.]+/g).map(Number);
+    const luminance = ([r, g, b]) => {
+        const c = [r, g, b].map(v => { v /= 255; return v <= 0.03928 ? v / 12.92 : Math.pow((v + 0.055) / 1.055, 2.4); });
+        return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+    };
+    let node = element, background = null;
+    while (node && node.nodeType === 1) {
+        const colour = getComputedStyle(node).backgroundColor;
+        const parts = rgb(colour);
+        if (parts.length < 4 || parts[3] > 0.99) { if (!/rgba\\(0, 0, 0, 0\\)/.test(colour)) { background = parts.slice(0, 3); break; } }
+        node = node.parentElement;
+    }
+    background = background || [255, 255, 255];
+    const fore = luminance(rgb(getComputedStyle(element).color).slice(0, 3)), back = luminance(background);
+    return (Math.max(fore, back) + 0.05) / (Math.min(fore, back) + 0.05);
+}"""
+
+
+def test_tab_names_have_contrast_and_the_keyboard_focus_is_visible(page):
+    tabs = page.locator(".lm-TabBar-tab")
+    for k in range(tabs.count()):
+        ratio = tabs.nth(k).evaluate(CONTRAST)
+        assert ratio >= 4.5, (tabs.nth(k).inner_text(), ratio)
+    box = field(page, "m_v body (sprung) mass")
+    box.focus()
+    page.keyboard.press("Tab")  # the keyboard moves on to the next control
+    focused = page.evaluate("() => { const e = document.activeElement; const s = getComputedStyle(e); return [e.tagName, s.outlineStyle, s.outlineWidth]; }")
+    assert focused[0] in ("INPUT", "BUTTON", "SELECT", "DIV") and focused[1] != "none" and focused[2] != "0px", focused

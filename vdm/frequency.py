@@ -133,10 +133,17 @@ class FrequencyResponse:
         a maximum at an end of the frequency grid is not a resonance and is
         left out.
         """
+        return self.frequency_hz[self._peak_indices(name, quantity)]
+
+    def peak_amplitudes(self, name: str, quantity: str = "displacement") -> np.ndarray:
+        """The linear amplitudes at :meth:`peaks` [output unit per m of road], in the same order."""
+        return self.amplitude(name, quantity)[self._peak_indices(name, quantity)]
+
+    def _peak_indices(self, name: str, quantity: str) -> np.ndarray:
         import scipy.signal  # deferred: scipy.signal costs 76 MB per kernel and the first screen does not need it
 
         indices, _ = scipy.signal.find_peaks(self.amplitude(name, quantity))
-        return self.frequency_hz[indices]
+        return indices
 
 
 def amplitude(response: np.ndarray, db: bool = False) -> np.ndarray:

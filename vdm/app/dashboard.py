@@ -17,6 +17,11 @@ STYLE = """
 <style>
 .vdm-table-ii td, .vdm-table-ii th, .vdm-modes td, .vdm-modes th, .vdm-stats td, .vdm-stats th { padding: 2px 8px; border-bottom: 1px solid #eee; }
 .vdm-title { font-size: 20px; font-weight: 600; margin: 4px 0; }
+/* accessibility: every focusable control shows where the keyboard is; text at least 4.5:1 on its background */
+.vdm-dashboard :focus-visible, .vdm-dashboard .lm-TabBar-tab:focus { outline: 3px solid #1a5fb4 !important; outline-offset: 1px; }
+.vdm-dashboard .lm-TabBar-tab { color: #262626; }
+.vdm-dashboard .lm-TabBar-tab.lm-mod-current { color: #000; }
+.vdm-dashboard .widget-label, .vdm-dashboard .widget-html, .vdm-dashboard small { color: #1f1f1f; }
 </style>
 """
 
@@ -56,6 +61,7 @@ class Dashboard:
                         "<small>4-DOF pitch-plane model of the VDM paper: body bounce and pitch, front and rear wheel hop.</small>")
         toolbar = w.HBox([self.pin, self.unpin, self.baseline_note], layout=w.Layout(align_items="center"))
         self.widget = w.VBox([header, toolbar, self.message, self.tabs, live_figure.box])
+        self.widget.add_class("vdm-dashboard")
         self.tabs.selected_index = 0
         self.screens[0].show()
 

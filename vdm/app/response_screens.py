@@ -10,13 +10,14 @@ from __future__ import annotations
 import html
 
 import ipywidgets as w
+import numpy as np
 import plotly.graph_objects as go
 
 from .. import ride
-from ..outputs import OUTPUT_NAMES, output, unit
+from ..outputs import OUTPUT_NAMES, output
 from ..plots import frequency_response, time_response
 from ..plots.responses import frequency_series, time_series
-from ..plots.theme import output_label
+from ..plots.theme import output_label, shown_unit
 from ..validation import check_speed, positive
 from .screen import Screen
 from .widgets import NumberControl, SharedFigure, error_html
@@ -123,20 +124,22 @@ def stats_html(response, outputs, quantity, baseline=None, contacts=None) -> str
     rows = []
     for name in outputs:
         q = "displacement" if output(name).is_force else quantity
+        shown, factor = shown_unit(name, q)  # the figure's unit
         stats = response.statistics(name, q)
         extra = ""
         if baseline is not None:
             base = baseline.statistics(name, q)
-            extra = f"<td>{base.rms:.4g}</td><td>{base.peak:.4g}</td>"
+            extra = f"<td>{factor * base.rms:.4g}</td><td>{factor * base.peak:.4g}</td>"
         note = ""
         if contacts is not None and name in ("front_tire_force", "rear_tire_force"):
             contact = contacts.front if name.startswith("front") else contacts.rear
             note = f" <span style='color:#b00020'>⚠ wheel leaves the road from {contact.first_time:.2f} s</span>" if contact.first_time is not None else ""
-        rows.append(f"<tr><td>{html.escape(output_label(name))}{note}</td><td>{stats.rms:.4g}</td><td>{stats.peak:.4g}</td>{extra}<td>{unit(name, q)}</td></tr>")
+        rows.append(f"<tr><td>{html.escape(output_label(name))}{note}</td><td>{factor * stats.rms:.4g}</td><td>{factor * stats.peak:.4g}</td>{extra}<td>{html.escape(shown)}</td></tr>")
     kind = ("steady state" if response.kind == "steady_state" else "transient from rest") + f" on {html.escape(response.road_name)} at {3.6 * response.speed:.4g} km/h"
     head = "<th>baseline RMS</th><th>baseline peak</th>" if baseline is not None else ""
     return (
-        f"<table class='vdm-stats' style='font-size:13px'><tr><th style='text-align:left'>{kind}, {response.time[-1]:.2f} s</th><th>RMS</th><th>peak</th>{head}<th>unit</th></tr>"
+        f"<table class='vdm-stats' style='font-size:13px'><tr><th style='text-align:left'>{kind}, {response.time[-1]:.2f} s</th><th>RMS</th>"
+        f"<th title='the largest absolute value over the ride'>peak (largest |value|)</th>{head}<th>unit</th></tr>"
         + "".join(rows) + "</table>"
     )
 
@@ -187,12 +190,17 @@ class FrequencyScreen(ResponseScreen):
             frf, outputs, log_frequency=self.frequency_axis.value, natural_frequencies_hz=modes.natural_frequency_hz, **options))
         rows = []
         for name in outputs:
-            peaks = ", ".join(f"{p:.2f}" for p in frf.peaks(name, self.quantity.value)) or "none"
-            rows.append(f"{html.escape(output_label(name))}: {peaks}")
+            q = self.quantity.value
+            frequencies, amplitudes = frf.peaks(name, q), frf.peak_amplitudes(name, q)
+            largest = int(np.argmax(amplitudes)) if amplitudes.size else -1
+            gain = f"{unit(name, q)}/m"
+            listed = [(f"<b>{f:.2f} Hz: {a:.3g} {gain} (largest)</b>" if k == largest else f"{f:.2f} Hz: {a:.3g} {gain}")
+                      for k, (f, a) in enumerate(zip(frequencies, amplitudes))]
+            rows.append(f"{html.escape(output_label(name))} — " + (", ".join(listed) or "no peak in this range"))
         dropped = [n for n in self.outputs.value if n not in outputs]
         note = f"<br><small>forces are shown only for quantity 'displacement' (their value): {', '.join(dropped)} left out</small>" if dropped else ""
         listing = ", ".join(f"{f:.2f}" for f in modes.natural_frequency_hz)
         label = dict((value, text) for text, value in EXCITATION_OPTIONS)[self.excitation.value]
         condition = f"{label} at {3.6 * self.session.speed:.4g} km/h" if self.excitation.value == "road" else label
-        self.peaks.value = (f"<small>input: {html.escape(condition)}, 1 m amplitude<br>natural frequencies [Hz]: {listing}<br>amplitude peaks [Hz] — "
-                            + "; ".join(rows) + f"</small>{note}")
+        self.peaks.value = (f"<small>input: {html.escape(condition)}, 1 m amplitude<br>natural frequencies [Hz] (dashed lines f1–f4): {listing}<br>"
+                            "amplitude peaks (frequency: amplitude):<br>" + "<br>".join(rows) + f"</small>{note}")

@@ -11,7 +11,7 @@ from plotly.subplots import make_subplots
 from ..frequency import FrequencyResponse
 from ..outputs import output, unit
 from ..time_response import TimeResponse
-from .theme import BASELINE_OPACITY, OUTPUT_COLOURS, apply_theme, output_label
+from .theme import BASELINE_OPACITY, OUTPUT_COLOURS, apply_theme, output_label, shown_unit
 
 _QUANTITY_WORD = {"displacement": "", "velocity": " velocity", "acceleration": " acceleration"}
 
@@ -86,18 +86,18 @@ def frequency_response(
     # shapes and annotations in one call each: add_vline per line costs ~5 ms apiece
     lines = [dict(type="line", xref=x_axis, yref=y_axis, x0=fn, x1=fn, y0=0, y1=1, line=dict(color="#888", width=1, dash="dash"))
              for _, fn in shown for x_axis, y_axis in (("x", "y domain"), ("x2", "y2 domain"))]
-    marks = [dict(x=np.log10(fn) if log_frequency else fn, y=1.0, xref="x", yref="y domain", yshift=-12 * (k % 2), xshift=8, text=f"f{k}", showarrow=False, yanchor="top", font=dict(size=11, color="#555"))
+    # the f_k marks sit above the plot area (between it and the legend), never on a curve
+    marks = [dict(x=np.log10(fn) if log_frequency else fn, y=1.0, xref="x", yref="y domain", yshift=2 + 12 * (k % 2), text=f"f{k}", showarrow=False, yanchor="bottom", font=dict(size=11, color="#555"))
              for k, fn in shown]
     figure.update_layout(shapes=lines, annotations=list(figure.layout.annotations) + marks)
-    if shown:
-        listing = ", ".join(f"f{k} {fn:.2f}" for k, fn in shown)
-        figure.add_annotation(x=1.0, y=0.98, xref="x domain", yref="y domain", xanchor="right", yanchor="top", text=f"natural frequencies [Hz]: {listing}", showarrow=False, font=dict(size=11, color="#555"), bgcolor="rgba(255,255,255,0.8)", row=1, col=1)
     amplitude_title = "amplitude [dB re 1 unit/m]" if db else "amplitude [output unit / m of road]"
     figure.update_yaxes(title_text=amplitude_title, row=1, col=1)
     figure.update_yaxes(title_text="phase [deg]", row=2, col=1)
     figure.update_xaxes(title_text="frequency [Hz]", type="log" if log_frequency else "linear", row=2, col=1)
     figure.update_xaxes(type="log" if log_frequency else "linear", row=1, col=1)
-    return apply_theme(figure, height=height)
+    apply_theme(figure, height=height)
+    figure.update_layout(margin=dict(t=80), legend=dict(y=1.1))  # room for the f_k marks under the legend
+    return figure
 
 
 def _row_of(name: str) -> str:
@@ -119,8 +119,7 @@ def time_series(response: TimeResponse, outputs: Sequence[str], *, quantity: str
         x = result.time if against == "time" else result.distance
         for name in outputs:
             q = "displacement" if output(name).is_force else quantity
-            factor = 1000.0 if unit(name, q) in ("m", "rad") else 1.0
-            series.append((x, factor * result.get(name, q)))
+            series.append((x, shown_unit(name, q)[1] * result.get(name, q)))
     return series
 
 
@@ -164,8 +163,7 @@ def time_response(
             continue
         for name in outputs:
             q = "displacement" if output(name).is_force else quantity
-            base_unit = unit(name, q)
-            shown_unit = {"m": "mm", "rad": "mrad"}.get(base_unit, base_unit)
+            unit_shown = shown_unit(name, q)[0]
             label = output_label(name) + _QUANTITY_WORD[q] + (" (baseline)" if faint else "")
             x, y = next(series)
             figure.add_trace(
@@ -173,13 +171,13 @@ def time_response(
                     x=x, y=y, name=label, legendgroup=name + str(faint),
                     line=dict(color=OUTPUT_COLOURS[name], width=1.2 if faint else 1.6, dash="dot" if faint else "solid"),
                     opacity=BASELINE_OPACITY if faint else 1.0,
-                    hovertemplate=f"%{{x:.3f}}<br>%{{y:.4g}} {shown_unit}<extra>{label}</extra>",
+                    hovertemplate=f"%{{x:.3f}}<br>%{{y:.4g}} {unit_shown}<extra>{label}</extra>",
                 ),
                 row=kinds.index(_row_of(name)) + 1, col=1,
             )
     titles = {
-        "linear": {"displacement": "[mm]", "velocity": "[m/s]", "acceleration": "[m/s²]"}[quantity],
-        "angle": {"displacement": "pitch [mrad]", "velocity": "pitch [rad/s]", "acceleration": "pitch [rad/s²]"}[quantity],
+        "linear": {"displacement": "displacement [mm]", "velocity": "velocity [m/s]", "acceleration": "acceleration [m/s²]"}[quantity],
+        "angle": {"displacement": "pitch angle [mrad]", "velocity": "pitch velocity [rad/s]", "acceleration": "pitch acceleration [rad/s²]"}[quantity],
         "force": "force per wheel [N]",
     }
     for row, kind in enumerate(kinds, start=1):

@@ -15,6 +15,20 @@ _PALETTE = (
 OUTPUT_COLOURS = {o.name: colour for o, colour in zip(OUTPUTS, _PALETTE, strict=True)}
 
 
+#: Units a reader sees instead of SI ones, and the factor from SI: millimetres and milliradians.
+_SHOWN = {"m": ("mm", 1000.0), "rad": ("mrad", 1000.0)}
+
+
+def shown_unit(name: str, quantity: str = "displacement") -> tuple[str, float]:
+    """The unit an output is shown in on every figure and table, and the factor from its SI unit.
+
+    Displacements and angles in mm and mrad (the paper's car moves millimetres);
+    rates and forces in SI (m/s, rad/s², N).
+    """
+    si = output(name).unit_of(quantity)
+    return _SHOWN.get(si, (si, 1.0))
+
+
 def output_label(name: str) -> str:
     """The reader's label of an output (the table's, e.g. ``"y_v body (CG)"``)."""
     return output(name).label
