@@ -332,3 +332,27 @@ def test_a_wheel_leaving_the_road_is_said_on_the_figure_and_in_the_table(dashboa
     track.controls["bump"]["height"].text.value = "5"
     time_screen = screen(dashboard, "Time response")
     assert time_screen.lift_off.value == "" and not time_screen.figure.layout.title.text
+
+
+def test_every_number_control_has_help_and_the_glossary_explains_every_output(dashboard):
+    import html as html_module
+
+    from vdm.outputs import OUTPUTS
+
+    for title in ("Vehicle", "Track", "Time response", "Frequency response", "Animation", "Modes", "Ride quality"):
+        screen(dashboard, title)
+    boxes, stack = [], [dashboard.widget]
+    while stack:
+        widget = stack.pop()
+        if "vdm-number" in getattr(widget, "_dom_classes", ()):
+            boxes.append(widget)
+        stack.extend(getattr(widget, "children", ()))
+    assert len(boxes) >= 30
+    for box in boxes:
+        label = box.children[0].value
+        assert 'title=""' not in label and "title=" in label, label
+    glossary = html_module.unescape(dashboard.glossary.children[0].value)
+    for o in OUTPUTS:
+        assert o.label in glossary and o.meaning in glossary
+    for term in ("Wk", "a_w", "3σ", "dB re 1 unit/m", "d, t", "1st–4th mode"):
+        assert term in glossary

@@ -47,6 +47,8 @@ class Output:
         One of :data:`KINDS`.
     equation : str
         Where the paper defines it.
+    meaning : str
+        What it is, with its sign convention, for a reader (tooltips, glossary).
     """
 
     name: str
@@ -54,6 +56,7 @@ class Output:
     unit: str
     kind: str
     equation: str
+    meaning: str = ""
 
     @property
     def is_force(self) -> bool:
@@ -69,20 +72,20 @@ class Output:
 #: The one table of outputs, in display order. Every response, picker, legend
 #: and colour reads it.
 OUTPUTS = (
-    Output("body", "y_v body (CG)", "m", "displacement", "Fig. 1"),
-    Output("pitch", "θ pitch", "rad", "angle", "Fig. 1"),
-    Output("front_body", "y_sd front body", "m", "displacement", "eq. (1)"),
-    Output("rear_body", "y_st rear body", "m", "displacement", "eq. (2)"),
-    Output("front_wheel", "y_rd front wheel", "m", "displacement", "Fig. 1"),
-    Output("rear_wheel", "y_rt rear wheel", "m", "displacement", "Fig. 1"),
-    Output("front_road", "y_pd front road", "m", "road", "eq. (9)"),
-    Output("rear_road", "y_pt rear road", "m", "road", "eq. (9)"),
-    Output("front_suspension_deflection", "y_sd − y_rd front susp. defl.", "m", "deflection", "eq. (12)"),
-    Output("rear_suspension_deflection", "y_st − y_rt rear susp. defl.", "m", "deflection", "eq. (13)"),
-    Output("front_tire_force", "F_T,rd front tyre force", "N", "force", "eq. (10)"),
-    Output("rear_tire_force", "F_T,rt rear tyre force", "N", "force", "eq. (11)"),
-    Output("front_suspension_force", "F_T,sd front susp. force", "N", "force", "eq. (12)"),
-    Output("rear_suspension_force", "F_T,st rear susp. force", "N", "force", "eq. (13)"),
+    Output("body", "y_v body (CG)", "m", "displacement", "Fig. 1", "vertical displacement of the body at its centre of gravity, up positive"),
+    Output("pitch", "θ pitch", "rad", "angle", "Fig. 1", "pitch angle of the body, nose up positive (small angles)"),
+    Output("front_body", "y_sd front body", "m", "displacement", "eq. (1)", "vertical displacement of the body point above the front axle, y_v + l_d θ"),
+    Output("rear_body", "y_st rear body", "m", "displacement", "eq. (2)", "vertical displacement of the body point above the rear axle, y_v − l_t θ"),
+    Output("front_wheel", "y_rd front wheel", "m", "displacement", "Fig. 1", "vertical displacement of the front wheel (unsprung mass), up positive"),
+    Output("rear_wheel", "y_rt rear wheel", "m", "displacement", "Fig. 1", "vertical displacement of the rear wheel (unsprung mass), up positive"),
+    Output("front_road", "y_pd front road", "m", "road", "eq. (9)", "road elevation under the front tyre"),
+    Output("rear_road", "y_pt rear road", "m", "road", "eq. (9)", "road elevation under the rear tyre, the front's L/V later"),
+    Output("front_suspension_deflection", "y_sd − y_rd front susp. defl.", "m", "deflection", "eq. (12)", "front suspension deflection, positive when it extends"),
+    Output("rear_suspension_deflection", "y_st − y_rt rear susp. defl.", "m", "deflection", "eq. (13)", "rear suspension deflection, positive when it extends"),
+    Output("front_tire_force", "F_T,rd front tyre force", "N", "force", "eq. (10)", "dynamic front tyre force per wheel, k_d (y_rd − y_pd): positive when the tyre extends (load taken off the road)"),
+    Output("rear_tire_force", "F_T,rt rear tyre force", "N", "force", "eq. (11)", "dynamic rear tyre force per wheel, k_t (y_rt − y_pt): positive when the tyre extends"),
+    Output("front_suspension_force", "F_T,sd front susp. force", "N", "force", "eq. (12)", "dynamic front suspension (spring + damper) force per wheel, positive in tension"),
+    Output("rear_suspension_force", "F_T,st rear susp. force", "N", "force", "eq. (13)", "dynamic rear suspension (spring + damper) force per wheel, positive in tension"),
 )
 
 #: Every output name, in display order (the rows of :class:`OutputMap`).

@@ -5,6 +5,7 @@ from __future__ import annotations
 import ipywidgets as w
 
 from . import link
+from .glossary import glossary_html
 from .motion_screens import AnimationScreen, ModesScreen
 from .ride_screen import RideScreen
 from .response_screens import FrequencyScreen, ResponseScreen, TimeScreen, speed_control
@@ -22,6 +23,8 @@ STYLE = """
 .vdm-dashboard .lm-TabBar-tab { color: #262626; }
 .vdm-dashboard .lm-TabBar-tab.lm-mod-current { color: #000; }
 .vdm-dashboard .widget-label, .vdm-dashboard .widget-html, .vdm-dashboard small { color: #1f1f1f; }
+.vdm-dashboard span[title] { border-bottom: 1px dotted #555; cursor: help; }  /* a name with help: rest the pointer on it */
+.vdm-glossary th { text-align: left; white-space: nowrap; vertical-align: top; }
 </style>
 """
 
@@ -60,7 +63,8 @@ class Dashboard:
         header = w.HTML(STYLE + "<div class='vdm-title'>vdm — vertical dynamics of a two-axle vehicle</div>"
                         "<small>4-DOF pitch-plane model of the VDM paper: body bounce and pitch, front and rear wheel hop.</small>")
         toolbar = w.HBox([self.pin, self.unpin, self.baseline_note], layout=w.Layout(align_items="center"))
-        self.widget = w.VBox([header, toolbar, self.message, self.tabs, live_figure.box])
+        self.glossary = w.Accordion(children=[w.HTML(glossary_html())], titles=("Notation and glossary",), selected_index=None)
+        self.widget = w.VBox([header, toolbar, self.message, self.tabs, live_figure.box, self.glossary])
         self.widget.add_class("vdm-dashboard")
         self.tabs.selected_index = 0
         self.screens[0].show()

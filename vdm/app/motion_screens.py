@@ -27,10 +27,10 @@ class AnimationScreen(Screen):
     threaded = True
 
     def build(self):
-        self.playback = NumberControl("playback speed scale", "× real time", 0.5, 0.05, 2, 0.05, apply=self._changed)
-        self.exaggeration = NumberControl("displacement scale", "×", 3, 1, 50, 1, apply=self._changed)
-        self.fps = NumberControl("frames per second", "fps", 20, 5, 60, 1, apply=self._changed)
-        self.max_time = NumberControl("maximum animation time", "s", 4, 0.5, 30, 0.5, apply=self._changed)
+        self.playback = NumberControl("playback speed scale", "× real time", 0.5, 0.05, 2, 0.05, apply=self._changed, tooltip="how fast the animation plays: 1 is real time, 0.5 half speed")
+        self.exaggeration = NumberControl("displacement scale", "×", 3, 1, 50, 1, apply=self._changed, tooltip="vertical motions (body, wheels, road) drawn this many times larger, so millimetres can be seen")
+        self.fps = NumberControl("frames per second", "fps", 20, 5, 60, 1, apply=self._changed, tooltip="frames of the animation per second of playback")
+        self.max_time = NumberControl("maximum animation time", "s", 4, 0.5, 30, 0.5, apply=self._changed, tooltip="longest stretch of the ride animated [s of simulated time]")
         self.progress = w.IntProgress(value=0, min=0, max=1, description="building", layout=w.Layout(visibility="hidden", width="360px"))
         self.figure = w.Output()
         self._generation = 0
@@ -105,7 +105,7 @@ class ModesScreen(Screen):
         self.table = w.HTML()
         self.choice = w.Dropdown(options=[(f"mode {k + 1}", k) for k in range(4)], value=0, description="mode")
         self.choice.observe(lambda _: self.refresh(), names="value")
-        self.scale = NumberControl("displacement scale", "m per unit", 0.1, 0.01, 0.5, 0.01, apply=lambda _: self.refresh())
+        self.scale = NumberControl("displacement scale", "m per unit", 0.1, 0.01, 0.5, 0.01, apply=lambda _: self.refresh(), tooltip="how far the mode shape is drawn: its largest entry (+1) becomes this many metres")
         self.figure = w.Output()
         return [self.table, w.HBox([self.choice]), self.scale.box, self.message, self.figure]
 

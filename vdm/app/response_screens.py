@@ -33,7 +33,8 @@ def speed_control(session) -> NumberControl:
         session.update(speed=check_speed(value))
         metres.value = f"= {session.speed:.2f} m/s"
 
-    return NumberControl("vehicle speed", "km/h", round(3.6 * session.speed, 3), 5, 200, 1, to_si=1 / 3.6, apply=apply, note=metres, usual="for a road vehicle")
+    return NumberControl("vehicle speed", "km/h", round(3.6 * session.speed, 3), 5, 200, 1, to_si=1 / 3.6, apply=apply, note=metres, usual="for a road vehicle",
+                         tooltip="V: vehicle speed [km/h]; the rear axle meets the front axle's road L/V later (eq. 9)")
 
 
 def _output_picker(default, options=OUTPUT_NAMES, rows=8):
@@ -71,7 +72,8 @@ class TimeScreen(ResponseScreen):
     def build(self):
         self.mode = w.ToggleButtons(options=[("steady state", "steady_state"), ("transient from rest", "transient")], value=self.session.time_mode, description="response")
         self.mode.observe(lambda change: self.session.update(time_mode=change["new"]), names="value")
-        self.duration = NumberControl("transient duration", "s", round(self.session.default_duration(), 2), 0.5, 60, 0.5, apply=lambda value: self.session.update(transient_duration=self._duration(value)))
+        self.duration = NumberControl("transient duration", "s", round(self.session.default_duration(), 2), 0.5, 60, 0.5, apply=lambda value: self.session.update(transient_duration=self._duration(value)),
+                                      tooltip="how long the ride from rest is simulated [s]; by default the time to travel the road and the wheelbase")
         self.outputs = _output_picker(("body", "pitch", "front_body", "rear_body"))
         self.quantity = w.ToggleButtons(options=QUANTITY_OPTIONS, value="displacement", description="quantity")
         self.against = w.ToggleButtons(options=[("time", "time"), ("distance", "distance")], value="time", description="against")
@@ -166,7 +168,7 @@ class FrequencyScreen(ResponseScreen):
         self.quantity = w.ToggleButtons(options=QUANTITY_OPTIONS, value="displacement", description="quantity")
         self.frequency_axis = w.ToggleButtons(options=[("linear", False), ("log", True)], value=False, description="frequency")
         self.amplitude_axis = w.ToggleButtons(options=[("linear", False), ("dB", True)], value=False, description="amplitude")
-        self.max_frequency = NumberControl("highest frequency", "Hz", 20, 2, 100, 1, apply=self._max_frequency)
+        self.max_frequency = NumberControl("highest frequency", "Hz", 20, 2, 100, 1, apply=self._max_frequency, tooltip="upper end of the frequency axis [Hz]; 1200 points from 0 Hz")
         for control in (self.excitation, self.outputs, self.quantity, self.frequency_axis, self.amplitude_axis):
             control.observe(lambda _: self.refresh(), names="value")
         self.peaks = w.HTML()

@@ -26,7 +26,8 @@ class RideScreen(ResponseScreen):
                                       layout=w.Layout(width="300px"))
         self.road_choice.observe(lambda _: self.refresh(), names="value")
         self.road_note = w.HTML()
-        self.travel = NumberControl("available suspension travel", "mm", 100, 20, 300, 5, to_si=1e-3, apply=self._travel)
+        self.travel = NumberControl("available suspension travel", "mm", 100, 20, 300, 5, to_si=1e-3, apply=self._travel,
+                                    tooltip="suspension travel from static equilibrium to the stop [mm]: the 3σ deflection should fit in it")
         self.numbers = w.HTML()
         self.checks = w.HTML()
         self.psd = w.Output()
@@ -76,6 +77,12 @@ class RideScreen(ResponseScreen):
         guarded(lambda text: self.report(f"could not load that design: {text}"))(self.session.update)(vehicle=self.grid.design(self.reference, i, j))
 
 
+SEAT_HELP = ("a_w: ISO 2631-1 Wk-weighted RMS vertical acceleration [m/s²] of the body floor at the driver's seat, 1.3 m behind the front axle "
+             "(vertical only: the model has no seat cushion); Annex C names the comfort reaction")
+HOLDING_HELP = "RMS dynamic tyre force over static wheel load [-]; the lift-off probability is the Gaussian chance the dynamic force exceeds the static load"
+TRAVEL_HELP = "three standard deviations of the suspension deflection [mm] (exceeded 0.27 % of the time), against the travel available"
+
+
 def numbers_html(vehicle, response, travel, baseline=None, baseline_response=None, condition: str = "") -> str:
     """Comfort, road holding and working space with their ISO band / verdict (and the baseline's), on ``condition`` (road and speed)."""
     rows = [f"<tr><th colspan=3 style='text-align:left'>on {html.escape(condition)}</th></tr>"] if condition else []
@@ -86,14 +93,14 @@ def numbers_html(vehicle, response, travel, baseline=None, baseline_response=Non
         holding, space = ride.road_holding(result, car), ride.working_space(result, travel)
         rows.append(
             f"<tr><th colspan=3 style='text-align:left'>{label}</th></tr>"
-            f"<tr><td>comfort a<sub>w</sub> (Wk) at the driver's seat</td><td>{a_w:.3f} m/s²</td><td>{html.escape(' / '.join(ride.comfort_reactions(a_w)))} (ISO 2631-1 Annex C)</td></tr>"
+            f"<tr><td><span title='{SEAT_HELP}'>comfort a<sub>w</sub> (Wk) at the driver's seat</span></td><td>{a_w:.3f} m/s²</td><td>{html.escape(' / '.join(ride.comfort_reactions(a_w)))} (ISO 2631-1 Annex C)</td></tr>"
             f"<tr><td>comfort a<sub>w</sub> (Wk) at the CG</td><td>{a_cg:.3f} m/s²</td><td>{html.escape(' / '.join(ride.comfort_reactions(a_cg)))}</td></tr>"
         )
         for side, h, s in (("front", holding.front, space.front), ("rear", holding.rear, space.rear)):
             verdict = "fits" if s.meets else "exceeds the travel"
             rows.append(
-                f"<tr><td>{side} tyre load RMS / static</td><td>{h.ratio:.3f}</td><td>lift-off probability {100 * h.lift_off_probability:.2g} % (Gaussian)</td></tr>"
-                f"<tr><td>{side} suspension 3σ deflection</td><td>{1000 * s.three_sigma:.0f} mm</td><td>{verdict}: {1000 * s.travel:.0f} mm available</td></tr>"
+                f"<tr><td><span title='{HOLDING_HELP}'>{side} tyre load RMS / static</span></td><td>{h.ratio:.3f}</td><td>lift-off probability {100 * h.lift_off_probability:.2g} % (Gaussian)</td></tr>"
+                f"<tr><td><span title='{TRAVEL_HELP}'>{side} suspension 3σ deflection</span></td><td>{1000 * s.three_sigma:.0f} mm</td><td>{verdict}: {1000 * s.travel:.0f} mm available</td></tr>"
             )
     return "<table class='vdm-stats' style='font-size:13px'>" + "".join(rows) + "</table>"
 

@@ -71,6 +71,21 @@ ROAD_TYPES = {
 }
 
 
+#: Help on each road parameter (tooltips), by its name.
+ROAD_HELP = {
+    "roughness": "G0: roughness magnitude of Gillespie's PSD (Table I: 3.8e-6 m; rough roads 3.8e-6, smooth 3.8e-7)",
+    "cutoff": "n0: cutoff wavenumber of Gillespie's PSD [cycles/m] (Table I: 0.164, bituminous roads)",
+    "length": "length of the profile [m] (a spectral or sine road repeats with this period)",
+    "harmonics": "number of cosines summed to synthesise the road (Table I: 50)",
+    "seed": "seed of the random phases: the same seed gives the same road",
+    "height": "height of the event [mm] (a step may be negative: a step down)",
+    "depth": "depth of the pothole [mm]",
+    "start": "distance from the start at which the event begins [m]; the car starts at 0 on a level road",
+    "amplitude": "amplitude of the sine road [mm]",
+    "wavelength": "wavelength of the sine road [m]; at speed V it excites V / wavelength Hz",
+}
+
+
 def road_from_spec(spec: dict) -> Road:
     """The road a Track-screen setting describes: ``{"kind": K, parameter: display value, "class": ..., "shape": ...}``.
 
@@ -109,7 +124,8 @@ class TrackScreen(Screen):
         on_upload(self.upload, self._read_profile, self._loaded_profile, self._refused_profile)
         self.upload_help = w.HTML("<small>two columns, distance and elevation in metres; comma or whitespace separated; a header line is allowed; at most 1,000,000 points. Outside its range the road is flat at its end elevation.</small>")
         self.controls = {
-            kind: {p.name: NumberControl(p.label, p.unit, p.default, p.minimum, p.maximum, p.step, to_si=p.to_si, integer=p.integer, apply=lambda _value: self._use_road()) for p in parameters}
+            kind: {p.name: NumberControl(p.label, p.unit, p.default, p.minimum, p.maximum, p.step, to_si=p.to_si, integer=p.integer,
+                                         apply=lambda _value: self._use_road(), tooltip=ROAD_HELP.get(p.name, ""), usual="for this road") for p in parameters}
             for kind, (_, parameters) in ROAD_TYPES.items()
         }
         self.uploaded_road = None

@@ -27,21 +27,22 @@ class Field(NamedTuple):
     minimum: float
     maximum: float
     step: float
+    help: str = ""
 
 
 BODY_FIELDS = [
-    Field("mass", "m_v body (sprung) mass", "kg", 1.0, 200, 5000, 10),
-    Field("pitch_inertia", "J_v pitch inertia", "kg m²", 1.0, 100, 12000, 50),
+    Field("mass", "m_v body (sprung) mass", "kg", 1.0, 200, 5000, 10, "m_v: the mass carried by the springs (body, passengers, load) [kg]; 800–2500 kg for cars"),
+    Field("pitch_inertia", "J_v pitch inertia", "kg m²", 1.0, 100, 12000, 50, "J_v: the body's moment of inertia about a lateral axis through its CG [kg m²]; about m_v × (1.1–1.3 m)² for cars"),
 ]
 AXLE_FIELDS = [
-    Field("cg_distance", "{l} CG to axle", "m", 1.0, 0.3, 3.0, 0.01),
-    Field("unsprung_mass", "{m} unsprung mass / wheel", "kg", 1.0, 5, 200, 1),
-    Field("spring_stiffness", "{ks} spring / wheel", "kN/m", 1e3, 1, 200, 0.5),
-    Field("damping", "{cs} damper / wheel", "N s/m", 1.0, 0, 10000, 10),
-    Field("tire_stiffness", "{k} tyre / wheel", "kN/m", 1e3, 20, 1000, 5),
-    Field("tire_radius", "{r} tyre radius", "mm", 1e-3, 150, 600, 5),
-    Field("spring_free_height", "{s} spring free height", "mm", 1e-3, 100, 1200, 10),
-    Field("wheels", "wheels on the axle", "", 1.0, 1, 4, 1),
+    Field("cg_distance", "{l} CG to axle", "m", 1.0, 0.3, 3.0, 0.01, "{l}: horizontal distance from the body's centre of gravity to this axle [m]; the two add up to the wheelbase (2.3–3.1 m for cars)"),
+    Field("unsprung_mass", "{m} unsprung mass / wheel", "kg", 1.0, 5, 200, 1, "{m} per wheel: wheel, tyre, hub, brake and part of the links [kg]; 25–60 kg per car wheel"),
+    Field("spring_stiffness", "{ks} spring / wheel", "kN/m", 1e3, 1, 200, 0.5, "{ks} per wheel: suspension spring rate measured at the wheel [kN/m]; 15–40 kN/m for cars"),
+    Field("damping", "{cs} damper / wheel", "N s/m", 1.0, 0, 10000, 10, "{cs} per wheel: viscous damper coefficient at the wheel [N s/m]; 1000–3000 N s/m for real cars (the paper's 250 gives 4–5 % modal damping)"),
+    Field("tire_stiffness", "{k} tyre / wheel", "kN/m", 1e3, 20, 1000, 5, "{k} per wheel: vertical tyre stiffness [kN/m]; 150–300 kN/m for car tyres"),
+    Field("tire_radius", "{r} tyre radius", "mm", 1e-3, 150, 600, 5, "{r}: undeformed tyre radius [mm] (eq. 14, drawing and heights only); 280–360 mm for cars"),
+    Field("spring_free_height", "{s} spring free height", "mm", 1e-3, 100, 1200, 10, "{s}: free height of the suspension [mm] (eq. 14, drawing and heights only)"),
+    Field("wheels", "wheels on the axle", "", 1.0, 1, 4, 1, "wheels the axle carries: 2 for a car axle, 1 for a motorcycle; the model lumps them (per-axle = per-wheel × wheels)"),
 ]
 #: Display-to-SI factor of every (group, field) control.
 _TO_SI = {(group, f.name): f.to_si for group, fields in (("body", BODY_FIELDS), ("front", AXLE_FIELDS), ("rear", AXLE_FIELDS)) for f in fields}
@@ -106,6 +107,7 @@ class VehicleScreen(Screen):
                 control = NumberControl(
                     f.label.format(**SYMBOLS.get(group, {})), f.unit, _display(self.session.vehicle, group, f.name, f.to_si), f.minimum, f.maximum, f.step,
                     to_si=f.to_si, integer=f.name == "wheels", apply=self._applier(group, f.name), usual="for a road vehicle",
+                    tooltip=f.help.format(**SYMBOLS.get(group, {})),
                 )
                 self.controls[(group, f.name)] = control
                 rows.append(control.box)
