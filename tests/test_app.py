@@ -356,3 +356,31 @@ def test_every_number_control_has_help_and_the_glossary_explains_every_output(da
         assert o.label in glossary and o.meaning in glossary
     for term in ("Wk", "a_w", "3σ", "dB re 1 unit/m", "d, t", "1st–4th mode"):
         assert term in glossary
+
+
+def _downloaded(export) -> str:
+    import base64
+
+    export.button.click()
+    href = export.link.value.split('href="', 1)[1].split('"', 1)[0]
+    return base64.b64decode(href.split(",", 1)[1]).decode()
+
+
+def test_every_figure_and_table_exports_its_data_as_csv_in_si_units(dashboard):
+    import csv
+    import io
+
+    time_screen = screen(dashboard, "Time response")
+    rows = list(csv.reader(io.StringIO(_downloaded(time_screen.export))))
+    assert rows[0][:3] == ["time [s]", "front axle distance [m]", "body displacement [m]"]
+    response = dashboard.session.time_response()
+    np.testing.assert_allclose([float(r[2]) for r in rows[1:]], response.get("body"), rtol=1e-9, atol=1e-15)
+    frequency = screen(dashboard, "Frequency response")
+    rows = list(csv.reader(io.StringIO(_downloaded(frequency.export))))
+    assert rows[0][0] == "frequency [Hz]" and rows[0][1] == "body displacement amplitude [m/m]" and len(rows) == 1201
+    for title, attribute, first in (("Track", "export", "distance [m]"), ("Modes", "export", "mode"), ("Vehicle", "export", "quantity"),
+                                    ("Ride quality", "export_psd", "frequency [Hz]"), ("Ride quality", "export_map", "spring scale [-]")):
+        text = _downloaded(getattr(screen(dashboard, title), attribute))
+        assert text.splitlines()[0].startswith(first), (title, text[:80])
+    table = _downloaded(screen(dashboard, "Vehicle").export)
+    assert "mode 1 (bounce),0.9107" in table and '"static deflection, front spring",,,0.289' in table

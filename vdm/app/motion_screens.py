@@ -17,7 +17,7 @@ from ..plots import MAX_FRAMES, drive, mode
 from ..plots.animation import checked_frame_count, frame_count
 from ..validation import positive
 from .screen import Screen
-from .widgets import NumberControl, guarded, show_figure
+from .widgets import CsvExport, NumberControl, guarded, show_figure
 
 
 class AnimationScreen(Screen):
@@ -107,12 +107,22 @@ class ModesScreen(Screen):
         self.choice.observe(lambda _: self.refresh(), names="value")
         self.scale = NumberControl("displacement scale", "m per unit", 0.1, 0.01, 0.5, 0.01, apply=lambda _: self.refresh(), tooltip="how far the mode shape is drawn: its largest entry (+1) becomes this many metres")
         self.figure = w.Output()
-        return [self.table, w.HBox([self.choice]), self.scale.box, self.message, self.figure]
+        self.export = CsvExport("modes.csv", self._columns)
+        return [self.table, self.export.box, w.HBox([self.choice]), self.scale.box, self.message, self.figure]
+
+    def _columns(self):
+        """The modes table: frequencies [Hz], damping ratio [-], node [m] and shape of each mode."""
+        modes = self.session.modes()
+        shape = modes.shapes
+        return [("mode", np.arange(1, 5)), ("dominant motion", np.array(modes.labels)), ("natural frequency [Hz]", modes.natural_frequency_hz),
+                ("damped frequency [Hz]", modes.damped_frequency_hz), ("damping ratio [-]", modes.damping_ratio), ("node ahead of the CG [m]", modes.node_position),
+                ("shape y_v [m]", shape[0]), ("shape theta [rad]", shape[1]), ("shape y_rd [m]", shape[2]), ("shape y_rt [m]", shape[3])]
 
     def render(self) -> None:
         modes = self.session.modes()
         self.choice.options = [(f"mode {k + 1}: {label} ({f:.2f} Hz)", k) for k, (label, f) in enumerate(zip(modes.labels, modes.natural_frequency_hz))]
         self.table.value = modes_html(modes)
+        self.export.reset()
         baseline = self.session.baseline
         baseline_modes = self.session.modes(baseline) if baseline is not None else None
         show_figure(self.figure, mode(self.session.vehicle, modes, self.choice.value, scale=self.scale.si_value(), baseline=baseline, baseline_modes=baseline_modes))

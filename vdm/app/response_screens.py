@@ -14,13 +14,13 @@ import numpy as np
 import plotly.graph_objects as go
 
 from .. import ride
-from ..outputs import OUTPUT_NAMES, output
+from ..outputs import OUTPUT_NAMES, output, unit
 from ..plots import frequency_response, time_response
 from ..plots.responses import frequency_series, time_series
 from ..plots.theme import output_label, shown_unit
 from ..validation import check_speed, positive
 from .screen import Screen
-from .widgets import NumberControl, SharedFigure, error_html
+from .widgets import CsvExport, NumberControl, SharedFigure, error_html
 
 QUANTITY_OPTIONS = [("displacement", "displacement"), ("velocity", "velocity"), ("acceleration", "acceleration")]
 
@@ -83,7 +83,20 @@ class TimeScreen(ResponseScreen):
         self.lift_off = w.HTML()
         self.stats = w.HTML()
         left = w.VBox([self.speed.box, self.mode, self.duration.box, self.quantity, self.against, self.note])
-        return [w.HBox([left, self.outputs], layout=w.Layout(flex_flow="row wrap")), self.message, self.lift_off, self.stats]
+        self.export = CsvExport("time-response.csv", self._columns)
+        return [w.HBox([left, self.outputs], layout=w.Layout(flex_flow="row wrap")), self.message, self.lift_off, self.stats, self.export.box]
+
+    def _columns(self):
+        """The shown outputs against time and distance, SI units (and the baseline's)."""
+        session, quantity = self.session, self.quantity.value
+        response = session.time_response()
+        columns = [("time [s]", response.time), ("front axle distance [m]", response.distance)]
+        designs = [("", response)] + ([(" (baseline)", session.time_response(session.baseline))] if session.baseline is not None else [])
+        for suffix, result in designs:
+            for name in list(self.outputs.value) or ["body"]:
+                q = "displacement" if output(name).is_force else quantity
+                columns.append((f"{name} {q}{suffix} [{unit(name, q)}]", result.get(name, q)))
+        return columns
 
     @staticmethod
     def _duration(value):
@@ -106,6 +119,7 @@ class TimeScreen(ResponseScreen):
         key = (tuple(outputs), options["quantity"], options["against"], response.kind, baseline is not None, title)
         self.draw(key, time_series(response, outputs, **options), lambda: time_response(response, outputs, title=title, **options))
         self.stats.value = stats_html(response, outputs, self.quantity.value, baseline, contacts=contacts)
+        self.export.reset()
 
 
 def lift_off_warning(contacts) -> str:
@@ -173,7 +187,22 @@ class FrequencyScreen(ResponseScreen):
             control.observe(lambda _: self.refresh(), names="value")
         self.peaks = w.HTML()
         left = w.VBox([self.excitation, self.speed.box, self.quantity, self.frequency_axis, self.amplitude_axis, self.max_frequency.box])
-        return [w.HBox([left, self.outputs], layout=w.Layout(flex_flow="row wrap")), self.message, self.peaks]
+        self.export = CsvExport("frequency-response.csv", self._columns)
+        return [w.HBox([left, self.outputs], layout=w.Layout(flex_flow="row wrap")), self.message, self.peaks, self.export.box]
+
+    def _columns(self):
+        """Amplitude and phase of the shown outputs against frequency (and the baseline's)."""
+        session, quantity = self.session, self.quantity.value
+        frf = session.frequency_response(self.excitation.value, self.max_frequency.si_value())
+        columns = [("frequency [Hz]", frf.frequency_hz)]
+        designs = [("", frf)] + ([(" (baseline)", session.frequency_response(self.excitation.value, self.max_frequency.si_value(), session.baseline))] if session.baseline is not None else [])
+        for suffix, result in designs:
+            for name in self.outputs.value or ("body",):
+                if output(name).is_force and quantity != "displacement":
+                    continue
+                columns.append((f"{name} {quantity} amplitude{suffix} [{unit(name, quantity)}/m]", result.amplitude(name, quantity)))
+                columns.append((f"{name} {quantity} phase{suffix} [deg]", result.phase_deg(name, quantity)))
+        return columns
 
     def _max_frequency(self, value):
         if not 0 < value <= 1000:
@@ -204,5 +233,6 @@ class FrequencyScreen(ResponseScreen):
         listing = ", ".join(f"{f:.2f}" for f in modes.natural_frequency_hz)
         label = dict((value, text) for text, value in EXCITATION_OPTIONS)[self.excitation.value]
         condition = f"{label} at {3.6 * self.session.speed:.4g} km/h" if self.excitation.value == "road" else label
+        self.export.reset()
         self.peaks.value = (f"<small>input: {html.escape(condition)}, 1 m amplitude<br>natural frequencies [Hz] (dashed lines f1–f4): {listing}<br>"
                             "amplitude peaks (frequency: amplitude):<br>" + "<br>".join(rows) + f"</small>{note}")

@@ -7,12 +7,13 @@ from __future__ import annotations
 import html
 
 import ipywidgets as w
+import numpy as np
 
 from .. import ride
 from ..plots import ride_psd, trade_off
 from ..validation import positive
 from .response_screens import ResponseScreen
-from .widgets import NumberControl, error_html, guarded, show_figure
+from .widgets import CsvExport, NumberControl, error_html, guarded, show_figure
 
 
 class RideScreen(ResponseScreen):
@@ -35,7 +36,29 @@ class RideScreen(ResponseScreen):
         self._loading_from_map = False
         help_text = w.HTML("<small>The map (below the tabs) sweeps both axles' springs ×0.5–2 and dampers ×0.5–4 around the design "
                            "last set on the Vehicle screen; click a point to load that design.</small>")
-        return [w.HBox([self.road_choice, self.speed.box], layout=w.Layout(flex_flow="row wrap")), self.road_note, self.travel.box, self.message, w.HBox([self.numbers, self.checks], layout=w.Layout(flex_flow="row wrap")), help_text, self.psd]
+        self.export_psd = CsvExport("ride-psd.csv", self._psd_columns, "Download CSV (PSDs)")
+        self.export_map = CsvExport("trade-off-map.csv", self._map_columns, "Download CSV (map)")
+        exports = w.HBox([self.export_psd.box, self.export_map.box], layout=w.Layout(flex_flow="row wrap"))
+        return [w.HBox([self.road_choice, self.speed.box], layout=w.Layout(flex_flow="row wrap")), self.road_note, self.travel.box, self.message,
+                w.HBox([self.numbers, self.checks], layout=w.Layout(flex_flow="row wrap")), help_text, exports, self.psd]
+
+    def _psd_columns(self):
+        """The response PSDs drawn: frequency [Hz], Wk-weighted seat acceleration, tyre forces, deflections."""
+        road, _ = self.session.random_road(self.road_choice.value)
+        response, vehicle = self.session.random_response(road), self.session.vehicle
+        f = response.frequency_hz
+        seat = response.point_acceleration_psd(ride.seat_position(vehicle)) * abs(ride.weighting("Wk", f)) ** 2
+        columns = [("frequency [Hz]", f), ("seat acceleration Wk-weighted PSD [(m/s^2)^2/Hz]", seat)]
+        for name, unit in (("front_tire_force", "N^2/Hz"), ("rear_tire_force", "N^2/Hz"), ("front_suspension_deflection", "m^2/Hz"), ("rear_suspension_deflection", "m^2/Hz")):
+            columns.append((f"{name} PSD [{unit}]", response.psd(name)))
+        return columns
+
+    def _map_columns(self):
+        """Every design of the trade-off map: its scales and its three measures (SI)."""
+        grid = self.grid
+        springs, dampers = (a.ravel() for a in np.meshgrid(grid.spring_scale, grid.damping_scale, indexing="ij"))
+        return [("spring scale [-]", springs), ("damper scale [-]", dampers), ("comfort a_w [m/s^2]", grid.comfort.ravel()),
+                ("tyre load RMS / static [-]", grid.road_holding.ravel()), ("3 sigma suspension deflection [m]", grid.working_space.ravel())]
 
     def _travel(self, value):
         positive("travel", value, "m")
@@ -68,6 +91,8 @@ class RideScreen(ResponseScreen):
         self.draw(key, [], lambda: trade_off(grid, current=current, baseline=pinned, title=f"trade-off map on {condition}"))
         self.grid = grid
         self.figure.data[0].on_click(self._clicked)
+        self.export_psd.reset()
+        self.export_map.reset()
 
     def _clicked(self, trace, points, selector) -> None:
         if not points.point_inds:

@@ -9,9 +9,10 @@ import ipywidgets as w
 
 from .. import roads
 from ..plots import profile, psd
+from ..plots.road import sample_profile
 from ..roads import Road, SpectralRoad
 from .screen import Screen
-from .widgets import NumberControl, on_upload, show_figure
+from .widgets import CsvExport, NumberControl, on_upload, show_figure
 
 class RoadParameter(NamedTuple):
     """One road control: the ``vdm.roads`` argument, its label, display unit, factor to SI, default and slider range."""
@@ -136,7 +137,14 @@ class TrackScreen(Screen):
         self.profile = w.Output()
         self.spectrum = w.Output()
         self._kind_changed()
-        return [w.HBox([self.kind]), self.parameters, self.message, self.summary, self.profile, self.spectrum]
+        self.export = CsvExport("road-profile.csv", self._columns)
+        return [w.HBox([self.kind]), self.parameters, self.message, self.summary, self.profile, self.export.box, self.spectrum]
+
+    def _columns(self):
+        """The plotted profile: distance and elevation [m]; for a spectral road, also its harmonics."""
+        road = self.session.road
+        distance, elevation = sample_profile(road)
+        return [("distance [m]", distance), ("elevation [m]", elevation)]
 
     def _kind_changed(self, change=None) -> None:
         kind = self.kind.value
@@ -236,6 +244,7 @@ class TrackScreen(Screen):
             description += f" — no IRI: {html.escape(str(why))}"
         self.summary.value = description
         show_figure(self.profile, profile(road, height=280))
+        self.export.reset()
         if isinstance(road, SpectralRoad):
             show_figure(self.spectrum, psd(road, height=320))
         else:

@@ -9,13 +9,14 @@ import os
 from typing import NamedTuple
 
 import ipywidgets as w
+import numpy as np
 
 from .. import presets
 from ..parameters import Vehicle
 from ..plots import schematic
 from ..report import table_ii
 from .screen import Screen
-from .widgets import NumberControl, error_html, on_upload, show_figure
+from .widgets import CsvExport, NumberControl, error_html, on_upload, show_figure
 
 class Field(NamedTuple):
     """One parameter control: the model's field, its label in the paper's notation, the display unit, slider range."""
@@ -140,7 +141,19 @@ class VehicleScreen(Screen):
             "<small>Per-wheel values, as a spec sheet gives them; the model lumps each axle's wheels. "
             "The paper preset explains how Table I and Table II reconcile (see README).</small>"
         )
+        self.export = CsvExport("table-ii.csv", self._columns, "Download CSV (Table II)")
+        results.children = (*results.children, self.export.box)
         return [toolbar, self.message, w.HBox([controls, results], layout=w.Layout(flex_flow="row wrap")), note]
+
+    def _columns(self):
+        """Table II: each mode's natural frequency [Hz] and damping [%], then the static deflections [m]."""
+        table = table_ii(self.session.vehicle, self.session.modes(), self.session.statics())
+        static = table["static_deflection_mm"]
+        names = [f"mode {k} ({label})" for k, label in enumerate(table["mode_labels"], 1)] + [f"static deflection, {key.replace('_', ' ')}" for key in static]
+        frequency = list(table["natural_frequency_hz"]) + [np.nan] * len(static)
+        damping = list(table["modal_damping_percent"]) + [np.nan] * len(static)
+        deflection = [np.nan] * 4 + [value / 1000 for value in static.values()]
+        return [("quantity", np.array(names)), ("natural frequency [Hz]", np.array(frequency)), ("modal damping [%]", np.array(damping)), ("static deflection [m]", np.array(deflection))]
 
     # ------------------------------------------------------------ inputs
     def _applier(self, group: str, field: str):
@@ -220,6 +233,7 @@ class VehicleScreen(Screen):
         show_figure(self.figure, schematic(vehicle, baseline=self.session.baseline, height=380))
         statics = self.session.statics()
         self.table.value = table_html(table_ii(vehicle, self.session.modes(), statics), statics)
+        self.export.reset()
         payload = base64.b64encode(vehicle.to_json().encode()).decode()
         self.download.value = f'<a download="vdm-vehicle.json" href="data:application/json;base64,{payload}" style="margin:0 8px">⤓ Save design (JSON)</a>'
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import base64
 import functools
 import html
 import json
@@ -267,6 +268,49 @@ def on_upload(upload: w.FileUpload, parse: Callable[[str, bytes], object], accep
 #: turns plotly's send-to-cloud button on; the app is offline and read-only). PNG download stays.
 FIGURE_CONFIG = {"displaylogo": False, "responsive": True, "showSendToCloud": False, "showEditInChartStudio": False,
                  "modeBarButtonsToRemove": ["sendDataToCloud", "editInChartStudio"], "toImageButtonOptions": {"format": "png", "scale": 2}}
+
+
+def csv_text(columns: list[tuple[str, object]]) -> str:
+    """CSV of equal-length columns, ``[("time [s]", values), ...]``: a header naming each column with its unit, then rows (NaN left empty)."""
+    import csv
+    import io
+
+    arrays = [np.asarray(values).ravel() for _, values in columns]
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow([header for header, _ in columns])
+    for row in zip(*arrays):
+        writer.writerow(["" if isinstance(v, (float, np.floating)) and np.isnan(v) else f"{v:.10g}" if isinstance(v, (float, np.floating)) else v for v in row])
+    return buffer.getvalue()
+
+
+class CsvExport:
+    """A "Download CSV" button for a figure's or table's data, built only when asked for.
+
+    ``columns()`` returns ``[(header with unit, values), ...]`` in SI units; the
+    click turns it into a download link beside the button (a data: URL, offline).
+    The owner calls :meth:`reset` when the data change, so no stale file is offered.
+    """
+
+    def __init__(self, filename: str, columns: Callable[[], list[tuple[str, object]]], description: str = "Download CSV"):
+        self.filename, self.columns = filename, columns
+        self.button = w.Button(description=description, tooltip=f"the data of this view as {filename}, SI units, one column per quantity", layout=w.Layout(width="auto"))
+        self.link = w.HTML()
+        self.box = w.HBox([self.button, self.link], layout=w.Layout(align_items="center"))
+        self.button.on_click(lambda _: self._build())
+
+    def reset(self) -> None:
+        self.link.value = ""
+
+    def _build(self) -> None:
+        @guarded(lambda text: setattr(self.link, "value", error_html(text)))
+        def build():
+            text = csv_text(self.columns())
+            payload = base64.b64encode(text.encode()).decode()
+            self.link.value = (f'<a download="{html.escape(self.filename)}" href="data:text/csv;base64,{payload}" style="margin:0 8px">'
+                               f"⤓ {html.escape(self.filename)} ({len(text) / 1000:.0f} kB)</a>")
+
+        build()
 
 
 def figure_bundle(figure: go.Figure) -> dict:
