@@ -384,3 +384,37 @@ def test_every_figure_and_table_exports_its_data_as_csv_in_si_units(dashboard):
         assert text.splitlines()[0].startswith(first), (title, text[:80])
     table = _downloaded(screen(dashboard, "Vehicle").export)
     assert "mode 1 (bounce),0.9107" in table and '"static deflection, front spring",,,0.289' in table
+
+
+def test_undo_and_redo_of_design_changes(dashboard):
+    vehicle_screen = screen(dashboard, "Vehicle")
+    start = dashboard.session.vehicle
+    assert dashboard.undo.disabled and dashboard.redo.disabled
+    vehicle_screen.controls[("body", "mass")].text.value = "1600"
+    vehicle_screen.controls[("front", "damping")].text.value = "400"
+    changed = dashboard.session.vehicle
+    dashboard.undo.click()
+    assert dashboard.session.vehicle.mass == 1600 and dashboard.session.vehicle.front.damping == start.front.damping
+    assert vehicle_screen.controls[("front", "damping")].value == start.front.damping  # the controls follow
+    dashboard.undo.click()
+    assert dashboard.session.vehicle == start and dashboard.undo.disabled and not dashboard.redo.disabled
+    dashboard.redo.click()
+    dashboard.redo.click()
+    assert dashboard.session.vehicle == changed and dashboard.redo.disabled
+    dashboard.undo.click()
+    vehicle_screen.controls[("body", "mass")].text.value = "1700"  # a new change forgets what could be redone
+    assert dashboard.redo.disabled
+
+
+def test_the_vehicle_screen_says_what_changed_from_the_preset_and_tables_compare_with_the_baseline(dashboard):
+    vehicle_screen = screen(dashboard, "Vehicle")
+    assert vehicle_screen.changes.value == ""
+    vehicle_screen.controls[("body", "mass")].text.value = "1600"
+    vehicle_screen.controls[("front", "damping")].text.value = "400"
+    assert "changed from Paper (reproduces Table II): m_v 1500 → 1600 kg; c_sd 250 → 400 N s/m" in vehicle_screen.changes.value
+    dashboard.pin.click()
+    vehicle_screen.controls[("front", "damping")].text.value = "500"
+    ride_screen = screen(dashboard, "Ride quality")
+    assert "<th>baseline</th><th>difference</th><th>change</th>" in ride_screen.numbers.value and " %" in ride_screen.numbers.value
+    time_screen = screen(dashboard, "Time response")
+    assert "RMS − baseline" in time_screen.stats.value

@@ -60,14 +60,26 @@ class Dashboard:
         self.pin.on_click(lambda _: self._pin(self.session.vehicle))
         self.unpin.on_click(lambda _: self._pin(None))
         self.baseline_note = w.HTML()
+        self.undo = w.Button(description="↶ Undo", tooltip="back to the design before the last change", disabled=True, layout=w.Layout(width="auto"))
+        self.redo = w.Button(description="↷ Redo", tooltip="forward again to the design undone", disabled=True, layout=w.Layout(width="auto"))
+        self.undo.on_click(lambda _: guarded(self._say)(self.session.undo)())
+        self.redo.on_click(lambda _: guarded(self._say)(self.session.redo)())
+        self.session.on_change(self._history_changed)
         header = w.HTML(STYLE + "<div class='vdm-title'>vdm — vertical dynamics of a two-axle vehicle</div>"
                         "<small>4-DOF pitch-plane model of the VDM paper: body bounce and pitch, front and rear wheel hop.</small>")
-        toolbar = w.HBox([self.pin, self.unpin, self.baseline_note], layout=w.Layout(align_items="center"))
+        toolbar = w.HBox([self.undo, self.redo, self.pin, self.unpin, self.baseline_note], layout=w.Layout(align_items="center", flex_flow="row wrap"))
         self.glossary = w.Accordion(children=[w.HTML(glossary_html())], titles=("Notation and glossary",), selected_index=None)
         self.widget = w.VBox([header, toolbar, self.message, self.tabs, live_figure.box, self.glossary])
         self.widget.add_class("vdm-dashboard")
         self.tabs.selected_index = 0
         self.screens[0].show()
+
+    def _say(self, text: str) -> None:
+        self.message.value = error_html(text)
+
+    def _history_changed(self, changed: set[str]) -> None:
+        if "vehicle" in changed:
+            self.undo.disabled, self.redo.disabled = not self.session.can_undo, not self.session.can_redo
 
     def _selected(self, change) -> None:
         @guarded(lambda text: setattr(self.message, "value", text))

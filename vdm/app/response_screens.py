@@ -20,7 +20,7 @@ from ..plots.responses import frequency_series, time_series
 from ..plots.theme import output_label, shown_unit
 from ..validation import check_speed, positive
 from .screen import Screen
-from .widgets import CsvExport, NumberControl, SharedFigure, error_html
+from .widgets import CsvExport, NumberControl, SharedFigure, difference_cells, error_html
 
 QUANTITY_OPTIONS = [("displacement", "displacement"), ("velocity", "velocity"), ("acceleration", "acceleration")]
 
@@ -145,14 +145,14 @@ def stats_html(response, outputs, quantity, baseline=None, contacts=None) -> str
         extra = ""
         if baseline is not None:
             base = baseline.statistics(name, q)
-            extra = f"<td>{factor * base.rms:.4g}</td><td>{factor * base.peak:.4g}</td>"
+            extra = f"<td>{factor * base.rms:.4g}</td><td>{factor * base.peak:.4g}</td>" + difference_cells(factor * stats.rms, factor * base.rms)
         note = ""
         if contacts is not None and name in ("front_tire_force", "rear_tire_force"):
             contact = contacts.front if name.startswith("front") else contacts.rear
             note = f" <span style='color:#b00020'>⚠ wheel leaves the road from {contact.first_time:.2f} s</span>" if contact.first_time is not None else ""
         rows.append(f"<tr><td>{html.escape(output_label(name))}{note}</td><td>{factor * stats.rms:.4g}</td><td>{factor * stats.peak:.4g}</td>{extra}<td>{html.escape(shown)}</td></tr>")
     kind = ("steady state" if response.kind == "steady_state" else "transient from rest") + f" on {html.escape(response.road_name)} at {3.6 * response.speed:.4g} km/h"
-    head = "<th>baseline RMS</th><th>baseline peak</th>" if baseline is not None else ""
+    head = "<th>baseline RMS</th><th>baseline peak</th><th>RMS − baseline</th><th>change</th>" if baseline is not None else ""
     return (
         f"<table class='vdm-stats' style='font-size:13px'><tr><th style='text-align:left'>{kind}, {response.time[-1]:.2f} s</th><th>RMS</th>"
         f"<th title='the largest absolute value over the ride'>peak (largest |value|)</th>{head}<th>unit</th></tr>"

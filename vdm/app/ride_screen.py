@@ -13,7 +13,7 @@ from .. import ride
 from ..plots import ride_psd, trade_off
 from ..validation import positive
 from .response_screens import ResponseScreen
-from .widgets import CsvExport, NumberControl, error_html, guarded, show_figure
+from .widgets import CsvExport, NumberControl, difference_cells, error_html, guarded, show_figure
 
 
 class RideScreen(ResponseScreen):
@@ -109,25 +109,36 @@ TRAVEL_HELP = "three standard deviations of the suspension deflection [mm] (exce
 
 
 def numbers_html(vehicle, response, travel, baseline=None, baseline_response=None, condition: str = "") -> str:
-    """Comfort, road holding and working space with their ISO band / verdict (and the baseline's), on ``condition`` (road and speed)."""
-    rows = [f"<tr><th colspan=3 style='text-align:left'>on {html.escape(condition)}</th></tr>"] if condition else []
-    for label, car, result in (("this design", vehicle, response), ("baseline", baseline, baseline_response)):
-        if car is None:
-            continue
+    """Comfort, road holding and working space with their ISO band / verdict, on ``condition`` (road and speed).
+
+    With a baseline, both designs side by side with the difference and the change in percent.
+    """
+
+    def measures(car, result):
         a_w, a_cg = ride.weighted_rms(result, car), ride.weighted_rms(result, car, position=0.0)
         holding, space = ride.road_holding(result, car), ride.working_space(result, travel)
-        rows.append(
-            f"<tr><th colspan=3 style='text-align:left'>{label}</th></tr>"
-            f"<tr><td><span title='{SEAT_HELP}'>comfort a<sub>w</sub> (Wk) at the driver's seat</span></td><td>{a_w:.3f} m/s²</td><td>{html.escape(' / '.join(ride.comfort_reactions(a_w)))} (ISO 2631-1 Annex C)</td></tr>"
-            f"<tr><td>comfort a<sub>w</sub> (Wk) at the CG</td><td>{a_cg:.3f} m/s²</td><td>{html.escape(' / '.join(ride.comfort_reactions(a_cg)))}</td></tr>"
-        )
+        rows = [
+            (SEAT_HELP, "comfort a<sub>w</sub> (Wk) at the driver's seat", a_w, "m/s²", f"{html.escape(' / '.join(ride.comfort_reactions(a_w)))} (ISO 2631-1 Annex C)", ".3f"),
+            (SEAT_HELP, "comfort a<sub>w</sub> (Wk) at the CG", a_cg, "m/s²", html.escape(" / ".join(ride.comfort_reactions(a_cg))), ".3f"),
+        ]
         for side, h, s in (("front", holding.front, space.front), ("rear", holding.rear, space.rear)):
-            verdict = "fits" if s.meets else "exceeds the travel"
-            rows.append(
-                f"<tr><td><span title='{HOLDING_HELP}'>{side} tyre load RMS / static</span></td><td>{h.ratio:.3f}</td><td>lift-off probability {100 * h.lift_off_probability:.2g} % (Gaussian)</td></tr>"
-                f"<tr><td><span title='{TRAVEL_HELP}'>{side} suspension 3σ deflection</span></td><td>{1000 * s.three_sigma:.0f} mm</td><td>{verdict}: {1000 * s.travel:.0f} mm available</td></tr>"
-            )
-    return "<table class='vdm-stats' style='font-size:13px'>" + "".join(rows) + "</table>"
+            rows.append((HOLDING_HELP, f"{side} tyre load RMS / static", h.ratio, "", f"lift-off probability {100 * h.lift_off_probability:.2g} % (Gaussian)", ".3f"))
+            rows.append((TRAVEL_HELP, f"{side} suspension 3σ deflection", 1000 * s.three_sigma, "mm", f"{'fits' if s.meets else 'exceeds the travel'}: {1000 * s.travel:.0f} mm available", ".0f"))
+        return rows
+
+    current = measures(vehicle, response)
+    pinned = measures(baseline, baseline_response) if baseline is not None else None
+    head = f"<tr><th style='text-align:left'>{'on ' + html.escape(condition) if condition else ''}</th><th>this design</th>"
+    head += "<th>baseline</th><th>difference</th><th>change</th>" if pinned else ""
+    head += "<th style='text-align:left'>verdict (this design)</th></tr>"
+    rows = []
+    for k, (help_text, label, value, unit, verdict, digits) in enumerate(current):
+        cells = f"<td>{value:{digits}} {unit}</td>"
+        if pinned:
+            base = pinned[k][2]
+            cells += f"<td>{base:{digits}} {unit}</td>" + difference_cells(value, base, digits)
+        rows.append(f"<tr><td><span title='{help_text}'>{label}</span></td>{cells}<td>{verdict}</td></tr>")
+    return "<table class='vdm-stats' style='font-size:13px'>" + head + "".join(rows) + "</table>"
 
 
 def checks_html(checks: ride.FlatRide) -> str:

@@ -29,6 +29,9 @@ FREQUENCY_POINTS = 1200
 SWEEP_SPRINGS = np.geomspace(0.5, 2.0, 40)
 SWEEP_DAMPERS = np.geomspace(0.5, 4.0, 40)
 
+#: Design changes remembered for undo.
+UNDO_DEPTH = 100
+
 #: Default speed: 72 km/h [m/s].
 DEFAULT_SPEED = 20.0
 
@@ -57,6 +60,8 @@ class Session:
         self._listeners: list[Callable[[set[str]], None]] = []
         self._cache: dict = {}
         self.computations = 0  # how many results were computed (tests check "once per change")
+        self._undo: list[Vehicle] = []  # designs before each change, most recent last
+        self._redo: list[Vehicle] = []
 
     # ------------------------------------------------------------ changes
     def on_change(self, listener: Callable[[set[str]], None]) -> None:
@@ -64,7 +69,36 @@ class Session:
         self._listeners.append(listener)
 
     def update(self, **changes) -> None:
-        """Set any of ``vehicle``, ``road``, ``speed``, ``time_mode``, ``transient_duration``, ``baseline`` and notify."""
+        """Set any of ``vehicle``, ``road``, ``speed``, ``time_mode``, ``transient_duration``, ``baseline`` and notify.
+
+        A new design is remembered for :meth:`undo` (and clears what :meth:`redo` had).
+        """
+        if "vehicle" in changes and changes["vehicle"] != self.vehicle:
+            self._undo = (self._undo + [self.vehicle])[-UNDO_DEPTH:]
+            self._redo = []
+        self._set(**changes)
+
+    @property
+    def can_undo(self) -> bool:
+        return bool(self._undo)
+
+    @property
+    def can_redo(self) -> bool:
+        return bool(self._redo)
+
+    def undo(self) -> None:
+        """Go back to the design before the last change (nothing if there is none)."""
+        if self._undo:
+            self._redo.append(self.vehicle)
+            self._set(vehicle=self._undo.pop())
+
+    def redo(self) -> None:
+        """Go forward again to the design an :meth:`undo` left."""
+        if self._redo:
+            self._undo.append(self.vehicle)
+            self._set(vehicle=self._redo.pop())
+
+    def _set(self, **changes) -> None:
         changed = set()
         for name, value in changes.items():
             if name not in ("vehicle", "road", "speed", "time_mode", "transient_duration", "baseline"):

@@ -131,7 +131,8 @@ class VehicleScreen(Screen):
         self.link_text.add_class("vdm-link-address")
         self.link_note = w.HTML()
         tools = [self.preset, self.reset, self.download, self.upload] + ([self.link_button] if self.make_link else []) + [self.file_message]
-        toolbar = w.VBox([w.HBox(tools, layout=w.Layout(align_items="center", flex_flow="row wrap")), self.link_note, self.link_text])
+        self.changes = w.HTML()
+        toolbar = w.VBox([w.HBox(tools, layout=w.Layout(align_items="center", flex_flow="row wrap")), self.changes, self.link_note, self.link_text])
 
         self.figure = w.Output(layout=w.Layout(width="100%"))
         self.table = w.HTML()
@@ -230,12 +231,28 @@ class VehicleScreen(Screen):
         vehicle = self.session.vehicle
         self._show_values(vehicle)  # the design may have come from elsewhere (the trade-off map)
         self._show_preset(vehicle)
+        self.changes.value = changes_html(vehicle, presets.get(self.preset_key), PRESET_LABELS[self.preset_key])
         show_figure(self.figure, schematic(vehicle, baseline=self.session.baseline, height=380))
         statics = self.session.statics()
         self.table.value = table_html(table_ii(vehicle, self.session.modes(), statics), statics)
         self.export.reset()
         payload = base64.b64encode(vehicle.to_json().encode()).decode()
         self.download.value = f'<a download="vdm-vehicle.json" href="data:application/json;base64,{payload}" style="margin:0 8px">⤓ Save design (JSON)</a>'
+
+
+def changes_html(vehicle: Vehicle, preset: Vehicle, preset_label: str) -> str:
+    """What differs from the preset, field by field in display units ("m_v 1500 → 1600 kg"); empty if nothing."""
+    changes = []
+    for group, fields in (("body", BODY_FIELDS), ("front", AXLE_FIELDS), ("rear", AXLE_FIELDS)):
+        for f in fields:
+            now, then = _display(vehicle, group, f.name, f.to_si), _display(preset, group, f.name, f.to_si)
+            if now != then:
+                symbol = f.label.format(**SYMBOLS.get(group, {})).split(" ")[0]  # the paper's symbol: "m_v", "c_sd"
+                name = symbol if f.name != "wheels" else f"{group} wheels"
+                changes.append(f"{html.escape(name)} {then:g} → {now:g} {html.escape(f.unit)}".rstrip())
+    if not changes:
+        return ""
+    return f"<small>changed from {html.escape(preset_label)}: " + "; ".join(changes) + "</small>"
 
 
 def table_html(table: dict, statics) -> str:

@@ -270,6 +270,13 @@ FIGURE_CONFIG = {"displaylogo": False, "responsive": True, "showSendToCloud": Fa
                  "modeBarButtonsToRemove": ["sendDataToCloud", "editInChartStudio"], "toImageButtonOptions": {"format": "png", "scale": 2}}
 
 
+def difference_cells(value: float, baseline: float, digits: str = ".4g") -> str:
+    """Two table cells: ``value - baseline`` and that as a percentage of the baseline (blank if it is 0)."""
+    change = value - baseline
+    percent = f"{100 * change / baseline:+.1f} %" if baseline else ""
+    return f"<td>{change:+{digits}}</td><td>{percent}</td>"
+
+
 def csv_text(columns: list[tuple[str, object]]) -> str:
     """CSV of equal-length columns, ``[("time [s]", values), ...]``: a header naming each column with its unit, then rows (NaN left empty)."""
     import csv
