@@ -15,8 +15,9 @@ from .. import presets
 from ..parameters import Vehicle
 from ..plots import schematic
 from ..report import table_ii
+from ..statics import static_deflection
 from .screen import Screen
-from .widgets import CsvExport, NumberControl, error_html, on_upload, show_figure
+from .widgets import CsvExport, NumberControl, error_html, on_upload, percent_cell, show_figure
 
 class Field(NamedTuple):
     """One parameter control: the model's field, its label in the paper's notation, the display unit, slider range."""
@@ -234,7 +235,9 @@ class VehicleScreen(Screen):
         self.changes.value = changes_html(vehicle, presets.get(self.preset_key), PRESET_LABELS[self.preset_key])
         show_figure(self.figure, schematic(vehicle, baseline=self.session.baseline, height=380))
         statics = self.session.statics()
-        self.table.value = table_html(table_ii(vehicle, self.session.modes(), statics), statics)
+        pinned = self.session.baseline
+        pinned_table = table_ii(pinned, self.session.modes(pinned), static_deflection(pinned)) if pinned is not None else None
+        self.table.value = table_html(table_ii(vehicle, self.session.modes(), statics), statics, pinned_table)
         self.export.reset()
         payload = base64.b64encode(vehicle.to_json().encode()).decode()
         self.download.value = f'<a download="vdm-vehicle.json" href="data:application/json;base64,{payload}" style="margin:0 8px">⤓ Save design (JSON)</a>'
@@ -255,14 +258,24 @@ def changes_html(vehicle: Vehicle, preset: Vehicle, preset_label: str) -> str:
     return f"<small>changed from {html.escape(preset_label)}: " + "; ".join(changes) + "</small>"
 
 
-def table_html(table: dict, statics) -> str:
-    """Table II (natural frequencies, modal damping, static deflections) as an HTML table."""
+def table_html(table: dict, statics, baseline: dict | None = None) -> str:
+    """Table II (natural frequencies, modal damping, static deflections) as an HTML table.
+
+    With a ``baseline`` table (a pinned design), its values beside each number and the change in percent.
+    """
+
+    def compared(value: float, key: str, index, digits: str) -> str:
+        if baseline is None:
+            return f"<td>{value:{digits}}</td>"
+        base = baseline[key][index]
+        return f"<td>{value:{digits}}</td><td>{base:{digits}}</td>" + percent_cell(value, base)
+
     rows = []
     for k, (f, z, label) in enumerate(zip(table["natural_frequency_hz"], table["modal_damping_percent"], table["mode_labels"]), 1):
-        rows.append(f"<tr><td>{k}º mode</td><td>{html.escape(label)}</td><td>{f:.2f}</td><td>{z:.2f}</td></tr>")
+        rows.append(f"<tr><td>{k}º mode</td><td>{html.escape(label)}</td>{compared(f, 'natural_frequency_hz', k - 1, '.2f')}{compared(z, 'modal_damping_percent', k - 1, '.2f')}</tr>")
     deflections = table["static_deflection_mm"]
     static_rows = "".join(
-        f"<tr><td colspan=2>{title}</td><td colspan=2>{deflections[key]:.0f}</td></tr>"
+        f"<tr><td colspan=2>{title}</td>{compared(deflections[key], 'static_deflection_mm', key, '.0f')}</tr>"
         for key, title in (("front_spring", "Front spring"), ("rear_spring", "Rear spring"), ("front_tire", "Front tire"), ("rear_tire", "Rear tire"))
     )
     warnings = []
@@ -270,12 +283,15 @@ def table_html(table: dict, statics) -> str:
         if bottoms:
             warnings.append(f"the {side} spring's static deflection exceeds its free height: it would bottom out")
     warning_html = "".join(error_html(text) + "<br>" for text in warnings)
+    each = "<th>this design</th><th>baseline</th><th>change</th>" if baseline is not None else ""
+    head = (f"<tr><th></th><th>dominant motion</th><th colspan={3 if baseline else 1}>f<sub>n</sub> [Hz]</th><th colspan={3 if baseline else 1}>ζ [%]</th></tr>"
+            + (f"<tr><th></th><th></th>{each}{each}</tr>" if baseline is not None else ""))
     return (
         '<table class="vdm-table-ii" style="border-collapse:collapse;font-size:13px">'
         "<tr><th colspan=4 style='text-align:left'>Table II — natural frequencies, modal damping, static displacements</th></tr>"
-        "<tr><th></th><th>dominant motion</th><th>f<sub>n</sub> [Hz]</th><th>ζ [%]</th></tr>"
+        + head
         + "".join(rows)
-        + "<tr><th colspan=2 style='text-align:left'>Static displacement (per wheel)</th><th colspan=2>[mm]</th></tr>"
+        + "<tr><th colspan=2 style='text-align:left'>Static displacement (per wheel)</th><th>[mm]</th></tr>"
         + static_rows
         + f"</table>{warning_html}"
     )

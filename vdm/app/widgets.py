@@ -270,11 +270,14 @@ FIGURE_CONFIG = {"displaylogo": False, "responsive": True, "showSendToCloud": Fa
                  "modeBarButtonsToRemove": ["sendDataToCloud", "editInChartStudio"], "toImageButtonOptions": {"format": "png", "scale": 2}}
 
 
+def percent_cell(value: float, baseline: float) -> str:
+    """A table cell: the change from ``baseline`` to ``value`` in percent of the baseline (blank if it is 0)."""
+    return f"<td>{100 * (value - baseline) / baseline:+.1f} %</td>" if baseline else "<td></td>"
+
+
 def difference_cells(value: float, baseline: float, digits: str = ".4g") -> str:
-    """Two table cells: ``value - baseline`` and that as a percentage of the baseline (blank if it is 0)."""
-    change = value - baseline
-    percent = f"{100 * change / baseline:+.1f} %" if baseline else ""
-    return f"<td>{change:+{digits}}</td><td>{percent}</td>"
+    """Two table cells: ``value - baseline`` and :func:`percent_cell`."""
+    return f"<td>{value - baseline:+{digits}}</td>" + percent_cell(value, baseline)
 
 
 def csv_text(columns: list[tuple[str, object]]) -> str:
