@@ -113,10 +113,15 @@ class FrequencyResponse:
             forces in N per m.
         """
         check_quantity(name, quantity)
-        index = row(name)
-        response = np.sum(self.per_input[:, index, :] * self.input_amplitude, axis=1)
-        order = ("displacement", "velocity", "acceleration").index(quantity)
-        return response * (1j * self.omega) ** order
+        cache = self.__dict__.setdefault("_responses", {})  # a screen asks for the same curve several times per redraw
+        if (name, quantity) not in cache:
+            index = row(name)
+            response = np.sum(self.per_input[:, index, :] * self.input_amplitude, axis=1)
+            order = ("displacement", "velocity", "acceleration").index(quantity)
+            value = response * (1j * self.omega) ** order
+            value.setflags(write=False)
+            cache[(name, quantity)] = value
+        return cache[(name, quantity)]
 
     def amplitude(self, name: str, quantity: str = "displacement", db: bool = False) -> np.ndarray:
         """``|get(name, quantity)|``, linear or in dB (``20 log10``, 0 dB = 1 unit per m)."""
