@@ -257,3 +257,43 @@ def test_tab_names_have_contrast_and_the_keyboard_focus_is_visible(page):
     page.keyboard.press("Tab")  # the keyboard moves on to the next control
     focused = page.evaluate("() => { const e = document.activeElement; const s = getComputedStyle(e); return [e.tagName, s.outlineStyle, s.outlineWidth]; }")
     assert focused[0] in ("INPUT", "BUTTON", "SELECT", "DIV") and focused[1] != "none" and focused[2] != "0px", focused
+
+
+LAYOUT = """() => {
+    const live = document.querySelector('.vdm-live .js-plotly-plot');
+    const visible = [...document.querySelectorAll('.js-plotly-plot')].filter(e => e.offsetParent !== null);
+    const figure = (live && live.offsetParent !== null) ? live : visible[0];
+    const box = figure ? figure.getBoundingClientRect() : null;
+    const svg = figure ? figure.querySelector('.main-svg') : null;
+    const clipped = [...document.querySelectorAll('.lm-TabBar-tab')].filter(t => {
+        const label = t.querySelector('.lm-TabBar-tabLabel'); return label && label.scrollWidth > label.clientWidth + 1; }).length;
+    return {overflow: document.documentElement.scrollWidth - window.innerWidth, top: box && box.top,
+            width: svg ? Number(svg.getAttribute('width')) : 0, column: figure ? figure.parentElement.getBoundingClientRect().width : 0, clipped};
+}"""
+
+SIZES = [(1366, 768), (1024, 700), (412, 900)]
+
+
+@pytest.mark.parametrize("width, height", SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
+def test_layout_at_three_sizes_no_overflow_and_the_figure_in_view(server, browser, width, height):
+    from test_browser import SCREENSHOTS
+
+    page = browser.new_page(viewport={"width": width, "height": height})
+    try:
+        page.goto(server, wait_until="commit", timeout=180_000)
+        page.wait_for_selector(".vdm-table-ii", timeout=180_000)
+        for title in ("Vehicle", "Track", "Time response", "Frequency response", "Animation", "Modes", "Ride quality"):
+            open_tab(page, title)
+            # the figures re-measure their column after a tab change (the page checks once a second)
+            page.wait_for_function(f"() => {{ const m = ({LAYOUT})(); return m.top !== null && m.width > 0 && m.width <= m.column + 1; }}", timeout=20_000, polling=250)
+            measured = page.evaluate(LAYOUT)
+            assert measured["overflow"] <= 0, (title, measured)  # nothing wider than the window
+            assert measured["clipped"] == 0, (title, measured)  # every tab name readable
+            assert measured["width"] <= measured["column"] + 1, (title, measured)  # the figure fits its column
+            if width >= 1366:  # beside its controls: the figure a control changes is in view (at 1024 some wrap below)
+                assert measured["top"] < height - 250, (title, measured)
+            if title in ("Vehicle", "Time response"):
+                SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+                page.screenshot(path=str(SCREENSHOTS / f"layout-{width}x{height}-{title.lower().replace(' ', '-')}.png"))
+    finally:
+        page.close()

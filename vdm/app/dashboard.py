@@ -25,6 +25,19 @@ STYLE = """
 .vdm-dashboard .widget-label, .vdm-dashboard .widget-html, .vdm-dashboard small { color: #1f1f1f; }
 .vdm-dashboard span[title] { border-bottom: 1px dotted #555; cursor: help; }  /* a name with help: rest the pointer on it */
 .vdm-glossary th { text-align: left; white-space: nowrap; vertical-align: top; }
+/* layout: on the response screens the live figure sits beside the tab holding its controls (wrapping below
+   when the window is narrow); the tab names wrap instead of being clipped on a phone */
+.vdm-dashboard { flex-flow: row wrap !important; align-items: flex-start; align-content: flex-start; }
+.vdm-dashboard > * { flex: 1 1 100%; min-width: 0; }
+.vdm-dashboard.vdm-with-figure > .widget-tab { flex: 1 1 420px; max-width: 560px; }
+.vdm-dashboard.vdm-with-figure > .vdm-live { flex: 1 1 480px; }
+.vdm-live > *, .vdm-live .js-plotly-plot { flex: 1 1 auto; width: 100%; min-width: 0; }  /* the figure takes its column's width, not its own */
+.vdm-dashboard.vdm-controls-hidden.vdm-with-figure > .widget-tab { flex: 0 0 100%; max-width: none; }
+.vdm-dashboard.vdm-controls-hidden.vdm-with-figure > .widget-tab > .lm-TabPanel-stackedpanel, .vdm-dashboard.vdm-controls-hidden.vdm-with-figure > .widget-tab > .widget-tab-contents { display: none; }
+.vdm-dashboard .lm-TabBar-content { flex-wrap: wrap; }
+.vdm-dashboard .lm-TabBar-tab { flex: 0 0 auto !important; min-width: 0; max-width: none !important; }
+.vdm-dashboard .lm-TabBar-tabLabel { overflow: visible; }
+.vdm-number { flex-wrap: wrap; }
 </style>
 """
 
@@ -69,10 +82,17 @@ class Dashboard:
                         "<small>4-DOF pitch-plane model of the VDM paper: body bounce and pitch, front and rear wheel hop.</small>")
         toolbar = w.HBox([self.undo, self.redo, self.pin, self.unpin, self.baseline_note], layout=w.Layout(align_items="center", flex_flow="row wrap"))
         self.glossary = w.Accordion(children=[w.HTML(glossary_html())], titles=("Notation and glossary",), selected_index=None)
+        self.hide_controls = w.ToggleButton(value=False, description="Hide controls", tooltip="give the figure the whole width (the controls come back with a second click)", layout=w.Layout(width="auto"))
+        self.hide_controls.observe(lambda change: self._toggle_class("vdm-controls-hidden", change["new"]), names="value")
+        toolbar.children = (*toolbar.children, self.hide_controls)
         self.widget = w.VBox([header, toolbar, self.message, self.tabs, live_figure.box, self.glossary])
         self.widget.add_class("vdm-dashboard")
         self.tabs.selected_index = 0
+        self.hide_controls.layout.display = "none"
         self.screens[0].show()
+
+    def _toggle_class(self, name: str, on: bool) -> None:
+        (self.widget.add_class if on else self.widget.remove_class)(name)
 
     def _say(self, text: str) -> None:
         self.message.value = error_html(text)
@@ -89,6 +109,8 @@ class Dashboard:
                     screen.hide()
             selected = self.screens[change["new"]] if change["new"] is not None else None
             self.live_figure.set_visible(isinstance(selected, ResponseScreen))
+            self._toggle_class("vdm-with-figure", isinstance(selected, ResponseScreen))
+            self.hide_controls.layout.display = "" if isinstance(selected, ResponseScreen) else "none"
             if selected is not None:
                 selected.show()
 

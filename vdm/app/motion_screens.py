@@ -38,7 +38,9 @@ class AnimationScreen(Screen):
         controls = [self.playback, self.exaggeration, self.fps, self.max_time]
         self._controls = controls
         info = self.info = w.HTML()
-        return [w.VBox([c.box for c in controls]), info, self.message, self.progress, self.figure]
+        self.figure.layout = w.Layout(flex="1 1 480px", min_width="0")
+        controls_column = w.VBox([*(c.box for c in controls), info, self.message, self.progress], layout=w.Layout(flex="0 1 470px", min_width="0"))
+        return [w.HBox([controls_column, self.figure], layout=w.Layout(flex_flow="row wrap", align_items="flex-start"))]
 
     def _options(self) -> dict:
         return dict(playback=self.playback.si_value(), exaggeration=self.exaggeration.si_value(), fps=self.fps.si_value(), max_time=self.max_time.si_value())
@@ -108,7 +110,9 @@ class ModesScreen(Screen):
         self.scale = NumberControl("displacement scale", "m per unit", 0.1, 0.01, 0.5, 0.01, apply=lambda _: self.refresh(), tooltip="how far the mode shape is drawn: its largest entry (+1) becomes this many metres")
         self.figure = w.Output()
         self.export = CsvExport("modes.csv", self._columns)
-        return [self.table, self.export.box, w.HBox([self.choice]), self.scale.box, self.message, self.figure]
+        self.figure.layout = w.Layout(flex="1 1 480px", min_width="0")
+        controls_column = w.VBox([w.HBox([self.choice]), self.scale.box, self.message], layout=w.Layout(flex="0 1 470px", min_width="0"))
+        return [w.HBox([controls_column, self.figure], layout=w.Layout(flex_flow="row wrap", align_items="flex-start")), self.table, self.export.box]
 
     def _columns(self):
         """The modes table: frequencies [Hz], damping ratio [-], node [m] and shape of each mode."""

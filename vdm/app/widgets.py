@@ -19,8 +19,7 @@ import plotly.utils
 log = logging.getLogger("vdm.app")
 
 ERROR_STYLE = "color:#b00020;font-size:12px;"
-LABEL_WIDTH = "200px"
-FIGURE_WIDGET_WIDTH = 1150  # px, see SharedFigure.show
+LABEL_WIDTH = "175px"
 
 
 def error_html(message: str) -> str:
@@ -143,7 +142,7 @@ class NumberControl:
         self._value = float(value)
         html_style = shared("HTMLStyle", widget_string.HTMLStyle)
         self.slider = w.FloatSlider(value=min(max(value, minimum), maximum), min=minimum, max=maximum, step=step, readout=False, continuous_update=False,
-                                    layout=_fixed_layout(width="170px"), style=shared("SliderStyle", w.SliderStyle))
+                                    layout=_fixed_layout(width="140px"), style=shared("SliderStyle", w.SliderStyle))
         self.text = w.Text(value=format_number(value), continuous_update=False, layout=_fixed_layout(width="95px"), style=shared("TextStyle", widget_string.TextStyle))
         self.label = w.HTML(f'<span title="{html.escape(tooltip)}">{label}</span>', layout=_fixed_layout(width=LABEL_WIDTH), style=html_style)
         self.unit = w.HTML(unit, layout=_fixed_layout(width="90px"), style=html_style)
@@ -367,6 +366,33 @@ def _absent_prefix(path: str, layout: dict) -> str:
     return path
 
 
+def _column_width_widget():
+    """A widget that reports the width [px] of the column it sits in (``.vdm-live``), as the browser lays it out.
+
+    An anywidget (installed with plotly's FigureWidget, which is one): a few lines of JavaScript with a
+    ResizeObserver, no file served. The live figure takes this width; plotly's FigureWidget does not
+    follow its container by itself (plotly.py #5208).
+    """
+    import anywidget
+    import traitlets
+
+    class ColumnWidth(anywidget.AnyWidget):
+        _esm = """
+        export default { render({ model, el }) {
+          el.style.height = "0px";
+          const column = () => el.closest(".vdm-live") || el.parentElement;
+          const report = () => { const box = column(); const width = box ? Math.round(box.clientWidth) : 0;
+                                 if (width > 0 && width !== model.get("width")) { model.set("width", width); model.save_changes(); } };
+          const observer = new ResizeObserver(report);
+          requestAnimationFrame(() => { const box = column(); if (box) observer.observe(box); report(); });
+          return () => observer.disconnect();
+        } };
+        """
+        width = traitlets.Int(0).tag(sync=True)
+
+    return ColumnWidth()
+
+
 class SharedFigure:
     """One live ``FigureWidget`` that several screens take turns to draw into.
 
@@ -380,7 +406,8 @@ class SharedFigure:
 
     def __init__(self):
         self._widget: go.FigureWidget | None = None
-        self.box = w.Box([], layout=w.Layout(display="none"))
+        self.box = w.VBox([], layout=w.Layout(display="none"))
+        self.box.add_class("vdm-live")
         self.owner = None
         self.key = None
         self._layout: dict | None = None
@@ -392,8 +419,15 @@ class SharedFigure:
         if self._widget is None:
             self._widget = go.FigureWidget()
             self._widget._config = FIGURE_CONFIG  # plotly's FigureWidget takes its plotly.js config from this synced trait
-            self.box.children = (self._widget,)
+            self._column = _column_width_widget()
+            self._column.observe(lambda change: self._fit(change["new"]), names="width")
+            self.box.children = (self._column, self._widget)
         return self._widget
+
+    def _fit(self, width: int) -> None:
+        """Make the live figure as wide as its column [px] (reported by the browser)."""
+        if width >= 200 and self._widget is not None and self._widget.layout.width != width:
+            self._widget.layout.width = width
 
     def set_visible(self, visible: bool) -> None:
         self.box.layout.display = "" if visible else "none"
@@ -419,7 +453,8 @@ class SharedFigure:
         when it differs from the one shown.
         """
         widget = self.widget
-        figure.layout.width = FIGURE_WIDGET_WIDTH  # an anywidget FigureWidget does not follow its container (plotly.py #5208)
+        column = getattr(self, "_column", None)
+        figure.layout.width = column.width if column is not None and column.width >= 200 else None  # its column's width, as the browser reports it
         layout = figure.layout.to_plotly_json()
         same_types = len(widget.data) == len(figure.data) and all(a.type == b.type for a, b in zip(widget.data, figure.data))
         specs = [trace.to_plotly_json() for trace in figure.data]

@@ -48,11 +48,12 @@ def _controls(frame_names: list[str], frame_ms: float, labels: list[str], prefix
     pause = dict(frame=dict(duration=0, redraw=False), mode="immediate", transition=dict(duration=0))
     return dict(
         updatemenus=[dict(
-            type="buttons", direction="left", x=0.0, y=-0.12, xanchor="left", yanchor="top", showactive=False,
+            # above the plot, at the right (the legend is at the left): in view with the figure's top
+            type="buttons", direction="left", x=1.0, y=1.02, xanchor="right", yanchor="bottom", showactive=False, pad=dict(b=4),
             buttons=[dict(label="▶ Play", method="animate", args=[None, play]), dict(label="❚❚ Pause", method="animate", args=[[None], pause])],
         )],
         sliders=[dict(
-            x=0.18, y=-0.08, len=0.82, xanchor="left", yanchor="top", currentvalue=dict(prefix=prefix, font=dict(size=12)),
+            x=0.0, y=-0.08, len=1.0, xanchor="left", yanchor="top", currentvalue=dict(prefix=prefix, font=dict(size=12)),
             transition=dict(duration=0),
             steps=[dict(method="animate", label=label, args=[[name], pause]) for name, label in zip(frame_names, labels)],
         )],
