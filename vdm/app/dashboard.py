@@ -12,7 +12,8 @@ from .response_screens import FrequencyScreen, ResponseScreen, TimeScreen, speed
 from .session import Session
 from .track_screen import ROAD_TYPES, TrackScreen, road_from_spec
 from .vehicle_screen import VehicleScreen
-from .widgets import SharedFigure, error_html, guarded
+from .live_figure import SharedFigure
+from .widgets import error_html, guarded
 
 STYLE = """
 <style>

@@ -20,7 +20,8 @@ from ..plots.responses import frequency_series, time_series
 from ..plots.theme import output_label, shown_unit
 from ..validation import check_speed, positive
 from .screen import Screen
-from .widgets import CsvExport, NumberControl, SharedFigure, difference_cells, error_html
+from .live_figure import SharedFigure
+from .widgets import CsvExport, NumberControl, difference_cells, error_html
 
 QUANTITY_OPTIONS = [("displacement", "displacement"), ("velocity", "velocity"), ("acceleration", "acceleration")]
 

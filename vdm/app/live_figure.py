@@ -1,0 +1,163 @@
+"""The one live figure the response screens share, sized to its column and updated with as little as possible."""
+
+from __future__ import annotations
+
+import json
+
+import ipywidgets as w
+import numpy as np
+import plotly.graph_objects as go
+import plotly.utils
+
+from .widgets import FIGURE_CONFIG
+
+__all__ = ["SharedFigure", "display_precision"]
+
+
+def display_precision(values) -> np.ndarray:
+    """``values`` as float32, the precision the live figure is sent with.
+
+    plotly sends numpy arrays to the browser as binary typed arrays, so
+    float32 halves every update; its 7 significant digits are more than any
+    screen shows (relative error below 6e-8).
+    """
+    return np.asarray(values, dtype=np.float32)
+
+
+def _paths(layout: dict, prefix: str = "") -> set[str]:
+    """Every property path of a plotly layout (``"xaxis.type"``); lists (shapes, annotations) count as one."""
+    paths = set()
+    for key, value in layout.items():
+        path = prefix + key
+        paths |= _paths(value, path + ".") if isinstance(value, dict) and value else {path}
+    return paths
+
+
+def _absent_prefix(path: str, layout: dict) -> str:
+    """The shortest prefix of ``path`` missing from ``layout``: a whole ``xaxis2``, not its ``xaxis2.title``."""
+    parts, node = path.split("."), layout
+    for depth, key in enumerate(parts):
+        if not isinstance(node, dict) or key not in node:
+            return ".".join(parts[:depth + 1])
+        node = node[key]
+    return path
+
+
+def _column_width_widget():
+    """A widget that reports the width [px] of the column it sits in (``.vdm-live``), as the browser lays it out.
+
+    An anywidget (installed with plotly's FigureWidget, which is one): a few lines of JavaScript with a
+    ResizeObserver, no file served. The live figure takes this width; plotly's FigureWidget does not
+    follow its container by itself (plotly.py #5208).
+    """
+    import anywidget
+    import traitlets
+
+    class ColumnWidth(anywidget.AnyWidget):
+        _esm = """
+        export default { render({ model, el }) {
+          el.style.height = "0px";
+          const column = () => el.closest(".vdm-live") || el.parentElement;
+          const report = () => { const box = column(); const width = box ? Math.round(box.clientWidth) : 0;
+                                 if (width > 0 && width !== model.get("width")) { model.set("width", width); model.save_changes(); } };
+          const observer = new ResizeObserver(report);
+          requestAnimationFrame(() => { const box = column(); if (box) observer.observe(box); report(); });
+          return () => observer.disconnect();
+        } };
+        """
+        width = traitlets.Int(0).tag(sync=True)
+
+    return ColumnWidth()
+
+
+class SharedFigure:
+    """One live ``FigureWidget`` that several screens take turns to draw into.
+
+    Every FigureWidget ships the whole plotly.js bundle to the page (~5 MB,
+    DESIGN.md); the time and frequency screens are never visible together,
+    so they share one. It is displayed once, under the tabs, and shown only
+    while one of its screens is selected: moving a FigureWidget view between
+    containers broke its rendering ("Error setting state: gd.data must be an
+    array" in the browser), so it never moves.
+    """
+
+    def __init__(self):
+        self._widget: go.FigureWidget | None = None
+        self.box = w.VBox([], layout=w.Layout(display="none"))
+        self.box.add_class("vdm-live")
+        self.owner = None
+        self.key = None
+        self._layout: dict | None = None
+        self._styles: list[dict] = []
+
+    @property
+    def widget(self) -> go.FigureWidget:
+        """The FigureWidget, created on first use (its bundle is sent to the page then)."""
+        if self._widget is None:
+            self._widget = go.FigureWidget()
+            self._widget._config = FIGURE_CONFIG  # plotly's FigureWidget takes its plotly.js config from this synced trait
+            self._column = _column_width_widget()
+            self._column.observe(lambda change: self._fit(change["new"]), names="width")
+            self.box.children = (self._column, self._widget)
+        return self._widget
+
+    def _fit(self, width: int) -> None:
+        """Make the live figure as wide as its column [px] (reported by the browser)."""
+        if width >= 200 and self._widget is not None and self._widget.layout.width != width:
+            self._widget.layout.width = width
+
+    def set_visible(self, visible: bool) -> None:
+        self.box.layout.display = "" if visible else "none"
+
+    def update_data(self, owner, key, series) -> bool:
+        """Fast path: if ``owner`` drew the figure now shown with the same ``key``
+        (everything but the data), send only the new (x, y) of each trace.
+
+        Returns False (nothing sent) when a full :meth:`show` is needed.
+        """
+        if self.owner is not owner or key is None or key != self.key or len(series) != len(self.widget.data) or not series:
+            return False
+        with self.widget.batch_update():
+            for trace, (x, y) in zip(self.widget.data, series):
+                trace.x, trace.y = display_precision(x), display_precision(y)
+        return True
+
+    def show(self, owner, figure: go.Figure, key=None) -> None:
+        """Make the widget show ``figure`` for ``owner``, sending as little as possible.
+
+        Traces whose style is unchanged get only their new ``x``/``y`` (a
+        restyle, as the control page's slider does); the layout is sent only
+        when it differs from the one shown.
+        """
+        widget = self.widget
+        column = getattr(self, "_column", None)
+        figure.layout.width = column.width if column is not None and column.width >= 200 else None  # its column's width, as the browser reports it
+        layout = figure.layout.to_plotly_json()
+        same_types = len(widget.data) == len(figure.data) and all(a.type == b.type for a, b in zip(widget.data, figure.data))
+        specs = [trace.to_plotly_json() for trace in figure.data]
+        data = [{key: spec.pop(key) for key in ("x", "y") if key in spec} for spec in specs]
+        specs = [json.dumps(spec, cls=plotly.utils.PlotlyJSONEncoder, sort_keys=True) for spec in specs]  # comparable, arrays included
+        with widget.batch_update():
+            if same_types and self.owner is owner:
+                for old, style, previous, values in zip(widget.data, specs, self._styles, data):
+                    if style != previous:
+                        old.update({k: v for k, v in json.loads(style).items() if k != "type"}, overwrite=True)
+                    for key, value in values.items():
+                        setattr(old, key, value)
+            else:
+                widget.data = []
+                for trace in figure.data:
+                    trace.x, trace.y = display_precision(trace.x), display_precision(trace.y)
+                widget.add_traces(list(figure.data))
+        if layout != self._layout or self.owner is not owner:
+            if self._layout is not None:
+                # Assigning a layout sends only the new one: what the old one had and the new lacks (a second
+                # subplot's axes, shapes, a log axis) would stay in the browser. Remove it there first, once
+                # the traces that used it are gone (else plotly.js writes an axis type back).
+                stale = sorted({_absent_prefix(path, layout) for path in _paths(self._layout) - _paths(layout)})
+                if stale:
+                    widget.plotly_relayout({path: None for path in stale})
+            widget.layout = figure.layout
+            self._layout = layout
+        self._styles = specs
+        self.owner, self.key = owner, key
