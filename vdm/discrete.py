@@ -33,36 +33,36 @@ def discretise_foh(state: np.ndarray, state_input: np.ndarray, step: float):
     return exponential[:n, :n], exponential[:n, n:n + m], exponential[:n, n + m:]
 
 
-def propagate(transition: np.ndarray, forcing: np.ndarray, initial: np.ndarray, modes: tuple | None = None) -> np.ndarray:
-    """States of ``x_{k+1} = Phi x_k + w_k`` from ``x_0``, vectorised over time.
+def _modal_recursion(mu: np.ndarray, vectors: np.ndarray, modal_forcing: np.ndarray, modal_initial: np.ndarray) -> np.ndarray:
+    """States ``x_k = Re(V z_k)``, k = 0..n, of the modal recursions ``z_{k+1} = mu z_k + g_k`` from ``z_0``.
 
-    Diagonalises ``Phi = V diag(mu) V^-1`` and runs each modal recursion
-    ``z_{k+1} = mu z_k + g_k`` with :func:`scipy.signal.lfilter` (one call per
-    mode, no Python loop over time). ``modes = (mu, V)`` passes a known
-    diagonalisation (for ``Phi = exp(A h)``: ``mu = exp(lambda h)`` and the
-    eigenvectors of ``A``); otherwise ``Phi`` is diagonalised here. Falls back
-    to a plain loop if ``V`` is ill-conditioned (a nearly defective, critically
-    damped system).
+    One :func:`scipy.signal.lfilter` call per mode, no Python loop over time;
+    ``modal_forcing`` is ``g`` (n, modes).
     """
     import scipy.signal  # deferred: scipy.signal costs 76 MB per kernel and the first screen does not need it
 
-    if modes is None:
-        mu, vectors = np.linalg.eig(transition)
-        usable = np.linalg.cond(vectors) < MODAL_CONDITION_LIMIT
-    else:
-        (mu, vectors), usable = modes, True
-    states = np.empty((forcing.shape[0] + 1, initial.size))
-    states[0] = initial
-    if usable:
+    modal = np.empty((modal_forcing.shape[0] + 1, mu.size), dtype=complex)
+    modal[0] = modal_initial
+    for j in range(mu.size):
+        modal[1:, j], _ = scipy.signal.lfilter([1.0], [1.0, -mu[j]], modal_forcing[:, j], zi=[mu[j] * modal_initial[j]])
+    return modal.real @ vectors.real.T - modal.imag @ vectors.imag.T
+
+
+def propagate(transition: np.ndarray, forcing: np.ndarray, initial: np.ndarray) -> np.ndarray:
+    """States of ``x_{k+1} = Phi x_k + w_k`` from ``x_0``, vectorised over time.
+
+    Diagonalises ``Phi = V diag(mu) V^-1`` and runs each modal recursion
+    (:func:`_modal_recursion`). Falls back to a plain loop if ``V`` is
+    ill-conditioned (a nearly defective, critically damped system).
+    """
+    mu, vectors = np.linalg.eig(transition)
+    if np.linalg.cond(vectors) < MODAL_CONDITION_LIMIT:
         modal_forcing = np.linalg.solve(vectors, forcing.T.astype(complex)).T
-        modal_initial = np.linalg.solve(vectors, initial.astype(complex))
-        modal = np.empty((forcing.shape[0], initial.size), dtype=complex)
-        for j in range(initial.size):
-            modal[:, j], _ = scipy.signal.lfilter([1.0], [1.0, -mu[j]], modal_forcing[:, j], zi=[mu[j] * modal_initial[j]])
-        states[1:] = (modal @ vectors.T).real
-    else:  # rare: defective transition matrix
-        for k in range(forcing.shape[0]):
-            states[k + 1] = transition @ states[k] + forcing[k]
+        return _modal_recursion(mu, vectors, modal_forcing, np.linalg.solve(vectors, initial.astype(complex)))
+    states = np.empty((forcing.shape[0] + 1, initial.size))  # rare: defective transition matrix
+    states[0] = initial
+    for k in range(forcing.shape[0]):
+        states[k + 1] = transition @ states[k] + forcing[k]
     return states
 
 
@@ -93,17 +93,9 @@ def propagate_modes(basis: ModalBasis, u: np.ndarray, step: float, initial: np.n
     """States ``x`` (n, 8) of ``x' = A x + B u`` from ``initial``, mode by mode (``A = V diag(lambda) V^-1``).
 
     Each modal coordinate ``z = V^-1 x`` follows the first-order hold of
-    :func:`foh_gains` exactly, run by :func:`scipy.signal.lfilter` (one call per
-    mode, no Python loop over time); ``x = Re(V z)``.
+    :func:`foh_gains` exactly (:func:`_modal_recursion`); ``x = Re(V z)``.
     """
-    import scipy.signal  # deferred: scipy.signal costs 76 MB per kernel and the first screen does not need it
-
     mu, g1, g2 = foh_gains(basis.eigenvalues, step)
     drive = basis.modal_input  # (8, 2)
     forcing = (u[:-1] @ drive.T) * (g1 - g2) + (u[1:] @ drive.T) * g2  # (n - 1, 8)
-    modal_initial = np.linalg.solve(basis.vectors, initial.astype(complex))
-    modal = np.empty((u.shape[0], mu.size), dtype=complex)
-    modal[0] = modal_initial
-    for j in range(mu.size):
-        modal[1:, j], _ = scipy.signal.lfilter([1.0], [1.0, -mu[j]], forcing[:, j], zi=[mu[j] * modal_initial[j]])
-    return modal.real @ basis.vectors.real.T - modal.imag @ basis.vectors.imag.T
+    return _modal_recursion(mu, basis.vectors, forcing, np.linalg.solve(basis.vectors, initial.astype(complex)))
