@@ -285,6 +285,9 @@ def test_ride_quality_rides_the_tracks_road_or_says_why_not(dashboard):
     assert "not a random road" in ride_screen.road_note.value and "ISO 8608 class C" in ride_screen.road_note.value
     ride_screen.road_choice.value = "E"
     assert "ISO 8608 class E" in ride_screen.road_note.value and "not a random road" not in ride_screen.road_note.value
+    computed = dashboard.session.computations
+    ride_screen.refresh()  # the same road class again: every result comes from the cache
+    assert dashboard.session.computations == computed
 
 
 def test_pinned_baseline_is_drawn_on_the_screens(dashboard):

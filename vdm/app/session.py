@@ -8,6 +8,7 @@ screens show it.
 
 from __future__ import annotations
 
+import functools
 from typing import Callable
 
 import numpy as np
@@ -34,6 +35,12 @@ UNDO_DEPTH = 100
 
 #: Default speed: 72 km/h [m/s].
 DEFAULT_SPEED = 20.0
+
+
+@functools.lru_cache(maxsize=None)
+def _iso8608_road(road_class: str) -> Road:
+    """One road object per ISO 8608 class: results are cached by road, so the same class must be the same key."""
+    return roads.iso8608(road_class)
 
 
 class Session:
@@ -142,10 +149,10 @@ class Session:
         road: ISO 8608 class C is used and the reason returned.
         """
         if choice != "track":
-            return roads.iso8608(choice), None
+            return _iso8608_road(choice), None
         if hasattr(self.road, "psd"):
             return self.road, None
-        return roads.iso8608("C"), f"the Track's road ({self.road.name}) is not a random road with a PSD"
+        return _iso8608_road("C"), f"the Track's road ({self.road.name}) is not a random road with a PSD"
 
     def random_response(self, road, vehicle: Vehicle | None = None) -> RandomResponse:
         """The response PSDs of ``vehicle`` (default the current one) on the random ``road`` at the current speed."""
