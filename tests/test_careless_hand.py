@@ -175,6 +175,11 @@ def choose(page, description: str, option: str) -> None:
     page.wait_for_timeout(SETTLE_MS)
 
 
+def wait_for_text(page, text: str) -> None:
+    """Wait until the page shows ``text`` (the kernel answers a change within a minute)."""
+    page.wait_for_function("(text) => document.body.innerText.includes(text)", arg=text, timeout=60_000)
+
+
 def panel_text(page) -> str:
     """What the page shows (hidden tabs are not rendered text)."""
     return page.inner_text("body")
@@ -185,11 +190,11 @@ def test_one_road_everywhere_and_every_result_says_which(page):
     choose(page, "Road", "ISO 8608 class")
     choose(page, "ISO class", "D")
     open_tab(page, "Ride quality")
-    page.wait_for_function("() => document.body.innerText.includes('ISO 8608 class D at 72 km/h')", timeout=60_000)
+    wait_for_text(page, "ISO 8608 class D at 72 km/h")
     text = panel_text(page)
     assert "ISO 8608 class C" not in text
     open_tab(page, "Time response")
-    page.wait_for_function("() => document.body.innerText.includes('on ISO 8608 class D at 72 km/h')", timeout=60_000)
+    wait_for_text(page, "on ISO 8608 class D at 72 km/h")
 
 
 def test_after_loading_a_file_the_preset_says_custom(page, tmp_path):
@@ -223,7 +228,7 @@ def test_a_wheel_leaving_the_road_is_said(page):
     choose(page, "Road", "Bump")
     type_in(page, "bump height", "150")
     open_tab(page, "Time response")
-    page.wait_for_function("() => document.body.innerText.includes('would leave the road')", timeout=60_000)
+    wait_for_text(page, "would leave the road")
     assert "wheel leaves the road" in page.locator(".js-plotly-plot:visible .gtitle").first.text_content()
 
 

@@ -145,10 +145,12 @@ class FrequencyResponse:
         return self.amplitude(name, quantity)[self._peak_indices(name, quantity)]
 
     def _peak_indices(self, name: str, quantity: str) -> np.ndarray:
-        import scipy.signal  # deferred: scipy.signal costs 76 MB per kernel and the first screen does not need it
+        cache = self.__dict__.setdefault("_peaks", {})  # peaks and peak_amplitudes of one curve: one search
+        if (name, quantity) not in cache:
+            import scipy.signal  # deferred: scipy.signal costs 76 MB per kernel and the first screen does not need it
 
-        indices, _ = scipy.signal.find_peaks(self.amplitude(name, quantity))
-        return indices
+            cache[(name, quantity)], _ = scipy.signal.find_peaks(self.amplitude(name, quantity))
+        return cache[(name, quantity)]
 
 
 def amplitude(response: np.ndarray, db: bool = False) -> np.ndarray:

@@ -203,9 +203,9 @@ class VehicleScreen(Screen):
         self.preset_key, self.custom_source = key, ""
         self._load(presets.get(key))
 
-    def _show_preset(self, vehicle: Vehicle) -> None:
+    def _show_preset(self, vehicle: Vehicle, preset: Vehicle) -> None:
         """The preset drop-down names the preset the design is, or says it is a custom design and from where."""
-        if vehicle == presets.get(self.preset_key):
+        if vehicle == preset:
             key, custom = self.preset_key, "custom design"
         else:
             key = CUSTOM
@@ -231,8 +231,9 @@ class VehicleScreen(Screen):
     def render(self) -> None:
         vehicle = self.session.vehicle
         self._show_values(vehicle)  # the design may have come from elsewhere (the trade-off map)
-        self._show_preset(vehicle)
-        self.changes.value = changes_html(vehicle, presets.get(self.preset_key), PRESET_LABELS[self.preset_key])
+        preset = presets.get(self.preset_key)
+        self._show_preset(vehicle, preset)
+        self.changes.value = changes_html(vehicle, preset, PRESET_LABELS[self.preset_key])
         show_figure(self.figure, schematic(vehicle, baseline=self.session.baseline, height=380))
         statics = self.session.statics()
         pinned = self.session.baseline
