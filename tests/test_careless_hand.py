@@ -102,9 +102,11 @@ def test_text_or_an_empty_field_reverts_and_says_why(page):
 def test_beside_a_refused_speed_is_the_speed_in_use(page):
     open_tab(page, "Time response")
     type_in(page, "vehicle speed", "90")
+    wait_for_text(page, "= 25.00 m/s")  # the kernel may be slow to answer under load
     row = message_beside(page, "vehicle speed")
     assert "= 25.00 m/s" in row
     type_in(page, "vehicle speed", "-5")
+    wait_for_text(page, "speed must be a finite number > 0 m/s")
     row = message_beside(page, "vehicle speed")
     assert "speed must be a finite number > 0 m/s" in row and "= 25.00 m/s" in row
     assert field(page, "vehicle speed").input_value() == "90"
