@@ -6,6 +6,7 @@ import ipywidgets as w
 
 from . import link
 from .glossary import glossary_html
+from .control_screen import ControlScreen
 from .motion_screens import AnimationScreen, ModesScreen
 from .ride_screen import RideScreen
 from .response_screens import FrequencyScreen, ResponseScreen, TimeScreen, speed_control
@@ -63,6 +64,7 @@ class Dashboard:
             AnimationScreen(self.session),
             ModesScreen(self.session),
             RideScreen(self.session, speed, live_figure),
+            ControlScreen(self.session),
         ]
         self.tabs = w.Tab(children=[screen.widget for screen in self.screens])
         for index, screen in enumerate(self.screens):

@@ -17,6 +17,7 @@ from ..plots import MAX_FRAMES, drive, mode
 from ..plots.animation import checked_frame_count, frame_columns, frame_count, frame_times
 from ..validation import positive
 from .screen import Screen
+from .suspension import linear_model_note
 from .widgets import CsvExport, NumberControl, guarded, show_figure
 
 
@@ -139,7 +140,7 @@ class ModesScreen(Screen):
     def render(self) -> None:
         modes = self.session.modes()
         self.choice.options = [(f"mode {k + 1}: {label} ({f:.2f} Hz)", k) for k, (label, f) in enumerate(zip(modes.labels, modes.natural_frequency_hz))]
-        self.table.value = modes_html(modes)
+        self.table.value = linear_model_note(self.session.vehicle) + modes_html(modes)
         self.export.reset()
         baseline = self.session.baseline
         baseline_modes = self.session.modes(baseline) if baseline is not None else None

@@ -8,6 +8,7 @@ plotly.js, so there are only these two).
 from __future__ import annotations
 
 import html
+from typing import NamedTuple
 
 import ipywidgets as w
 import numpy as np
@@ -20,6 +21,7 @@ from ..plots.responses import frequency_series, time_series
 from ..plots.theme import output_label, shown_unit
 from ..validation import check_speed, positive
 from .screen import Screen
+from .suspension import linear_model_note
 from .live_figure import SharedFigure
 from .widgets import CsvExport, NumberControl, difference_cells, error_html
 
@@ -108,31 +110,62 @@ class TimeScreen(ResponseScreen):
         outputs = list(self.outputs.value) or ["body"]
         response = session.time_response()
         if session.effective_time_mode() != session.time_mode:
-            self.note.value = "<small>this road is not harmonic: it is ridden as a transient from rest</small>"
+            why = "this road is not harmonic" if not session.road_is_harmonic else "this car has end stops, rebound damping or lift-off (Vehicle: Suspension)"
+            self.note.value = f"<small>{why}: it is ridden as a transient from rest</small>"
         else:
             self.note.value = ""
         baseline = session.time_response(session.baseline) if session.baseline is not None else None
-        contacts = ride.tensile_tyre_contact(response, session.vehicle)
-        self.lift_off.value = error_html(lift_off_warning(contacts))
+        contacts = tyre_contacts(response, session.vehicle)
+        self.lift_off.value = lift_off_html(contacts)
         options = dict(quantity=self.quantity.value, against=self.against.value, baseline=baseline)
-        lifted = [side for side, c in (("front", contacts.front), ("rear", contacts.rear)) if c.first_time is not None]
-        title = f"⚠ {' and '.join(lifted)} wheel leaves the road: not physical there (the linear tyre pulls)" if lifted else None
+        pulled = [side for side, c in contacts.items() if c.first_time is not None and not c.modelled]
+        flown = [side for side, c in contacts.items() if c.first_time is not None and c.modelled]
+        titles = ([f"⚠ {' and '.join(pulled)} wheel leaves the road: not physical there (the linear tyre pulls)"] if pulled else []) + \
+                 ([f"{' and '.join(flown)} wheel in the air (tyre lift-off modelled)"] if flown else [])
+        title = "; ".join(titles) or None
         key = (tuple(outputs), options["quantity"], options["against"], response.kind, baseline is not None, title)
         self.draw(key, time_series(response, outputs, **options), lambda: time_response(response, outputs, title=title, **options))
         self.stats.value = stats_html(response, outputs, self.quantity.value, baseline, contacts=contacts)
         self.export.reset()
 
 
-def lift_off_warning(contacts) -> str:
-    """Words for a ride whose linear tyre would pull on the road (``vdm.ride.tensile_tyre_contact``); "" if none does."""
+class WheelContact(NamedTuple):
+    """Where one wheel of a ride leaves the road: modelled (``tire_lift_off``) or where the linear tyre would pull."""
+
+    first_time: float | None  # [s]; None if never
+    fraction: float           # share of the ride's time (-)
+    modelled: bool            # True: the car's tyre can leave the road (vdm.nonlinear); False: the linear tyre pulls
+
+
+def tyre_contacts(response, vehicle) -> dict[str, WheelContact]:
+    """Per axle, where the wheel is off the road: its modelled contact if it has lift-off, else ``vdm.ride.tensile_tyre_contact``."""
+    tensile = ride.tensile_tyre_contact(response, vehicle)
+    contacts = {}
+    for side in ("front", "rear"):
+        if getattr(vehicle, side).tire_lift_off:
+            air = response.get(f"{side}_tire_contact") == 0
+            contacts[side] = WheelContact(float(response.time[air][0]) if air.any() else None, float(np.mean(air)), True)
+        else:
+            contact = getattr(tensile, side)
+            contacts[side] = WheelContact(contact.first_time, contact.fraction, False)
+    return contacts
+
+
+def lift_off_html(contacts: dict[str, WheelContact]) -> str:
+    """Words for the wheels that leave the road: a warning where the linear tyre pulls, a note where lift-off is modelled; "" if none."""
+    pulled, flown = [], []
+    for side, contact in contacts.items():
+        if contact.first_time is None:
+            continue
+        words = f"the {side} wheel {'is in the air' if contact.modelled else 'would leave the road'} from {contact.first_time:.2f} s ({100 * contact.fraction:.1f} % of the time)"
+        (flown if contact.modelled else pulled).append(words)
     parts = []
-    for side, contact in (("front", contacts.front), ("rear", contacts.rear)):
-        if contact.first_time is not None:
-            parts.append(f"the {side} wheel would leave the road from {contact.first_time:.2f} s ({100 * contact.fraction:.1f} % of the time)")
-    if not parts:
-        return ""
-    return ("; ".join(parts) + ": its dynamic tyre force exceeds the static wheel load, and the linear model "
-            "keeps the tyre attached (pulling on the road), so the results there are not physical")
+    if pulled:
+        parts.append(error_html("; ".join(pulled) + ": its dynamic tyre force exceeds the static wheel load, and the linear model "
+                                "keeps the tyre attached (pulling on the road), so the results there are not physical (Vehicle: Suspension, tyre lift-off)"))
+    if flown:
+        parts.append("<small>" + html.escape("; ".join(flown)) + ": the tyre force is zero while it is in the air (lift-off modelled)</small>")
+    return "<br>".join(parts)
 
 
 def stats_html(response, outputs, quantity, baseline=None, contacts=None) -> str:
@@ -149,8 +182,10 @@ def stats_html(response, outputs, quantity, baseline=None, contacts=None) -> str
             extra = f"<td>{factor * base.rms:.4g}</td><td>{factor * base.peak:.4g}</td>" + difference_cells(factor * stats.rms, factor * base.rms)
         note = ""
         if contacts is not None and name in ("front_tire_force", "rear_tire_force"):
-            contact = contacts.front if name.startswith("front") else contacts.rear
-            note = f" <span style='color:#b00020'>⚠ wheel leaves the road from {contact.first_time:.2f} s</span>" if contact.first_time is not None else ""
+            contact = contacts[name.split("_")[0]]
+            if contact.first_time is not None:
+                words = "wheel in the air" if contact.modelled else "⚠ wheel leaves the road"
+                note = f" <span style='color:#b00020'>{words} from {contact.first_time:.2f} s</span>"
         rows.append(f"<tr><td>{html.escape(output_label(name))}{note}</td><td>{factor * stats.rms:.4g}</td><td>{factor * stats.peak:.4g}</td>{extra}<td>{html.escape(shown)}</td></tr>")
     kind = ("steady state" if response.kind == "steady_state" else "transient from rest") + f" on {html.escape(response.road_name)} at {3.6 * response.speed:.4g} km/h"
     head = "<th>baseline RMS</th><th>baseline peak</th><th>RMS − baseline</th><th>change</th>" if baseline is not None else ""
@@ -235,5 +270,5 @@ class FrequencyScreen(ResponseScreen):
         label = dict((value, text) for text, value in EXCITATION_OPTIONS)[self.excitation.value]
         condition = f"{label} at {3.6 * self.session.speed:.4g} km/h" if self.excitation.value == "road" else label
         self.export.reset()
-        self.peaks.value = (f"<small>input: {html.escape(condition)}, 1 m amplitude<br>natural frequencies [Hz] (dashed lines f1–f4): {listing}<br>"
+        self.peaks.value = linear_model_note(session.vehicle) + (f"<small>input: {html.escape(condition)}, 1 m amplitude<br>natural frequencies [Hz] (dashed lines f1–f4): {listing}<br>"
                             "amplitude peaks (frequency: amplitude):<br>" + "<br>".join(rows) + f"</small>{note}")

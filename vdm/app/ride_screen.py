@@ -13,6 +13,7 @@ from .. import ride
 from ..plots import ride_psd, trade_off
 from ..validation import positive
 from .response_screens import ResponseScreen
+from .suspension import linear_model_note
 from .widgets import CsvExport, NumberControl, difference_cells, error_html, guarded, show_figure
 
 
@@ -76,6 +77,7 @@ class RideScreen(ResponseScreen):
             self.road_note.value = error_html(f"Ride quality needs a random road: {why}. Showing {road.name}; choose a road class here or a spectral road on the Track screen.")
         else:
             self.road_note.value = f"<small>all results below are for <b>{html.escape(condition)}</b></small>"
+        self.road_note.value = linear_model_note(vehicle) + self.road_note.value
         response = session.random_response(road)
         baseline = session.baseline
         baseline_response = session.random_response(road, baseline) if baseline is not None else None

@@ -168,8 +168,23 @@ class Session:
         return isinstance(self.road, HarmonicRoad)
 
     def effective_time_mode(self) -> str:
-        """The steady state needs a harmonic road; other roads always ride as a transient."""
-        return self.time_mode if self.road_is_harmonic else "transient"
+        """The steady state needs a harmonic road and a linear car; otherwise the ride is a transient from rest."""
+        return self.time_mode if self.road_is_harmonic and self.vehicle.is_linear else "transient"
+
+    def transient_time(self) -> float:
+        """Duration of a ride from rest [s]: the one set on the Time response screen, else :meth:`default_duration`."""
+        return self.transient_duration or self.default_duration()
+
+    def controlled_response(self, key: tuple, make_controller: Callable[[Vehicle], object], vehicle: Vehicle | None = None) -> TimeResponse:
+        """A ride from rest of ``vehicle`` (default the current one) with ``make_controller(vehicle)`` (None: passive).
+
+        ``key`` is a hashable description of the controller (its kind and gains): the ride is
+        computed once per design, road, speed, duration and ``key``.
+        """
+        vehicle = vehicle or self.vehicle
+        duration = self.transient_time()
+        return self._cached(("controlled", vehicle, self.road, self.speed, duration, key),
+                            lambda: simulate(vehicle, self.road, self.speed, duration, controller=make_controller(vehicle)))
 
     def default_duration(self) -> float:
         """Time to travel the road and then the wheelbase [s]."""
@@ -178,7 +193,7 @@ class Session:
     def time_response(self, vehicle: Vehicle | None = None) -> TimeResponse:
         vehicle = vehicle or self.vehicle
         mode = self.effective_time_mode()
-        duration = self.transient_duration or self.default_duration()
+        duration = self.transient_time()
         key = ("time", vehicle, self.road, self.speed, mode, duration if mode == "transient" else None)
         if mode == "steady_state":
             return self._cached(key, lambda: steady_state_response(vehicle, self.road, self.speed))

@@ -17,6 +17,7 @@ from ..plots import schematic
 from ..report import table_ii
 from ..statics import static_deflection
 from .screen import Screen
+from .suspension import SuspensionSection, axle_summary
 from .widgets import CsvExport, NumberControl, error_html, on_upload, percent_cell, show_figure
 
 class Field(NamedTuple):
@@ -116,6 +117,8 @@ class VehicleScreen(Screen):
             heading = {"body": "Body", "front": "Front axle (d)", "rear": "Rear axle (t)"}[group]
             sections.append(w.HTML(f"<b>{heading}</b>"))
             sections.extend(rows)
+        self.suspension = SuspensionSection(lambda: self.session.vehicle, lambda vehicle: self.session.update(vehicle=vehicle))
+        sections.append(self.suspension.box)
 
         self.preset = w.Dropdown(options=self._preset_options("custom design"), value="paper", description="Preset", layout=w.Layout(width="330px"))
         self.preset.observe(self._preset_chosen, names="value")
@@ -231,6 +234,7 @@ class VehicleScreen(Screen):
     def render(self) -> None:
         vehicle = self.session.vehicle
         self._show_values(vehicle)  # the design may have come from elsewhere (the trade-off map)
+        self.suspension.show(vehicle)
         preset = presets.get(self.preset_key)
         self._show_preset(vehicle, preset)
         self.changes.value = changes_html(vehicle, preset, PRESET_LABELS[self.preset_key])
@@ -254,6 +258,10 @@ def changes_html(vehicle: Vehicle, preset: Vehicle, preset_label: str) -> str:
                 symbol = f.label.format(**SYMBOLS.get(group, {})).split(" ")[0]  # the paper's symbol: "m_v", "c_sd"
                 name = symbol if f.name != "wheels" else f"{group} wheels"
                 changes.append(f"{html.escape(name)} {then:g} → {now:g} {html.escape(f.unit)}".rstrip())
+    for side in ("front", "rear"):
+        now, then = axle_summary(getattr(vehicle, side)), axle_summary(getattr(preset, side))
+        if now != then:
+            changes.append(html.escape(f"{side} suspension: {', '.join(now) or 'linear'} (was {', '.join(then) or 'linear'})"))
     if not changes:
         return ""
     return f"<small>changed from {html.escape(preset_label)}: " + "; ".join(changes) + "</small>"

@@ -18,7 +18,7 @@ from ..parameters import Vehicle
 from ..roads import Road
 from ..time_response import TimeResponse
 from ..validation import positive
-from .car import BODY_OVERHANG, free_top, pose, pose_traces, pose_xy
+from .car import BODY_OVERHANG, SPRING_OFFSET, free_top, pose, pose_traces, pose_xy
 from .theme import apply_theme
 
 #: Most frames an animation may have (keeps the page small: ~6 kB per frame).
@@ -102,6 +102,43 @@ def frame_columns(response: TimeResponse, times: np.ndarray) -> list[tuple[str, 
             ("front wheel y_rd [m]", at(q[:, 2])), ("rear wheel y_rt [m]", at(q[:, 3]))]
 
 
+def _events(vehicle: Vehicle, response: TimeResponse, times: np.ndarray):
+    """Per frame, which wheel is in the air and which suspension is on a stop (a car with lift-off or stops), else None.
+
+    Returns ``(in_air, on_stop)``, boolean arrays (frames, 2) for the front and rear,
+    from the ride's sample nearest each frame time.
+    """
+    axles = (vehicle.front, vehicle.rear)
+    if not any(a.tire_lift_off or a.bump_stop or a.rebound_stop for a in axles):
+        return None
+    nearest = np.clip(np.searchsorted(response.time, times), 0, response.time.size - 1)
+    in_air = np.column_stack([response.get(f"{side}_tire_contact")[nearest] == 0 for side in ("front", "rear")])
+    on_stop = np.column_stack([response.get(f"{side}_stop_force")[nearest] != 0 for side in ("front", "rear")])
+    return in_air, on_stop
+
+
+def _event_xy(p, events, k: int) -> list[tuple]:
+    """The (x, z) of the "in the air" and "on a stop" markers in frame ``k`` (z None where nothing happens)."""
+    in_air, on_stop = events
+    air = [z if flag else None for z, flag in zip(p.wheel_bottoms, in_air[k])]
+    stop = [z if flag else None for z, flag in zip(p.suspension_middles, on_stop[k])]
+    return [(None, air), (None, stop)]
+
+
+def _event_traces(vehicle: Vehicle, xy: list[tuple]) -> list[go.Scatter]:
+    """Markers under a wheel in the air (red) and on a suspension in contact with its stop (orange)."""
+    front_x, rear_x = vehicle.front.cg_distance, -vehicle.rear.cg_distance
+    (_, air), (_, stop) = xy
+    common = dict(mode="markers+text", hoverinfo="text", showlegend=False, textposition="bottom center", textfont=dict(size=11))
+    return [
+        go.Scatter(x=[front_x, rear_x], y=air, text=["wheel in the air"] * 2, hovertext=["front wheel in the air", "rear wheel in the air"],
+                   marker=dict(symbol="triangle-up", size=12, color="#b00020"), name="in the air", **common),
+        go.Scatter(x=[front_x + SPRING_OFFSET + 0.1, rear_x + SPRING_OFFSET + 0.1], y=stop, text=["on its stop"] * 2,
+                   hovertext=["front suspension on its end stop", "rear suspension on its end stop"],
+                   marker=dict(symbol="square", size=11, color="#e07000"), name="on a stop", **common),
+    ]
+
+
 def drive(
     vehicle: Vehicle,
     response: TimeResponse,
@@ -165,16 +202,23 @@ def drive(
         positions = response.speed * times[k] - l_d + window  # road under each x of the window
         return road.from_rest(positions) if from_rest else road(positions)
 
+    events = _events(vehicle, response, times)
     frames = []
     for k in range(count):
-        xy = [(window, exaggeration * road_heights(k)), *pose_xy(pose(vehicle, q[k], u[k], exaggeration))]
+        now = pose(vehicle, q[k], u[k], exaggeration)
+        xy = [(window, exaggeration * road_heights(k)), *pose_xy(now)]
+        if events is not None:
+            xy += _event_xy(now, events, k)
         if riding_baseline:
             xy += pose_xy(pose(baseline, q_baseline[k], u[k], exaggeration))
         frames.append(go.Frame(data=_frame_data(xy), name=str(k)))
         if progress is not None and (k % 20 == 0 or k == count - 1):
             progress(k + 1, count)
     road_trace = go.Scatter(x=window, y=exaggeration * road_heights(0), mode="lines", line=dict(color="#7f7f7f", width=2), fill="tozeroy", fillcolor="rgba(127,127,127,0.15)", hoverinfo="skip", showlegend=False, name="road")
-    figure = go.Figure(data=[road_trace, *pose_traces(pose(vehicle, q[0], u[0], exaggeration))], frames=frames)
+    first = pose(vehicle, q[0], u[0], exaggeration)
+    figure = go.Figure(data=[road_trace, *pose_traces(first)], frames=frames)
+    if events is not None:  # before the baseline's traces: frames address traces by position
+        figure.add_traces(_event_traces(vehicle, _event_xy(first, events, 0)))
     if baseline is not None:  # after the current car's traces: frames address traces by position
         start = (q_baseline[0], u[0], exaggeration) if riding_baseline else ()
         figure.add_traces(pose_traces(pose(baseline, *start), opacity=0.25, name_prefix="baseline "))
