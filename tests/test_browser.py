@@ -11,7 +11,7 @@ import pytest
 from servers import LOCAL_PREFIXES, voila
 
 SCREENSHOTS = Path(__file__).resolve().parent.parent / "docs" / "screenshots"
-TABS = ["Vehicle", "Track", "Time response", "Frequency response", "Animation", "Modes", "Ride quality"]
+TABS = ["Vehicle", "Track", "Time response", "Frequency response", "Animation", "Modes", "Ride quality", "Control"]
 
 
 @pytest.fixture(scope="module")

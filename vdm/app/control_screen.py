@@ -127,7 +127,7 @@ class ControlScreen(Screen):
         measures = [(label, time_measures(r, session.vehicle)) for label, r in rides]
         where = f"transient from rest on {html.escape(response.road_name)} at {3.6 * response.speed:.4g} km/h, {response.time[-1]:.2f} s"
         car = "the Vehicle screen's car" + ("" if session.vehicle.is_linear else " with its stops, rebound damping and lift-off")
-        self.info.value = (f"<small>Each car is {car}, ridden {where} (the Track screen's road and the shared speed). "
+        self.info.value = (f"<small>Each car is {car}, ridden as a {where} (the Track screen's road and the shared speed). "
                            "Active: an ideal actuator beside the passive spring and damper. Semi-active: a variable damper in place of the passive one.</small>")
         show_figure(self.figure, controlled_rides(rides, session.vehicle, axle=self.axle.value, title=f"{self.axle.value} axle: {where}"))
         self.table.value = measures_html(measures)
