@@ -30,8 +30,8 @@ ROOT = Path(__file__).resolve().parent.parent
 COURSE = ROOT / "course"
 G = 9.80665
 NOTEBOOKS = {"lab1": "01_model_and_static_equilibrium.ipynb", "lab2": "02_natural_frequencies_and_modes.ipynb", "lab3": "03_frequency_response.ipynb",
-             "lab4": "04_roads_and_ride.ipynb", "lab5": "05_design_trade_offs.ipynb"}
-FULL_MARKS = {"lab1": 8, "lab2": 8, "lab3": 8, "lab4": 8, "lab5": 10}
+             "lab4": "04_roads_and_ride.ipynb", "lab5": "05_design_trade_offs.ipynb", "lab6": "06_nonlinear_and_active.ipynb"}
+FULL_MARKS = {"lab1": 8, "lab2": 8, "lab3": 8, "lab4": 8, "lab5": 10, "lab6": 8}
 
 
 def answers(lab: str, student: str) -> dict[str, float]:
@@ -62,9 +62,19 @@ def answers(lab: str, student: str) -> dict[str, float]:
         bump = vdm.simulate(car, roads.bump(0.05, 0.5, 5.0), data.speed, 4.0)
         return {"q1": 1000 * math.sqrt(np.sum(track.amplitude[1:] ** 2) / 2), "q2": data.speed / 100, "q3": data.speed / modes.natural_frequency_hz[0],
                 "q4": 1000 * np.max(np.abs(bump.get("body")))}
-    analysis = ride.random_response(car, roads.iso8608("C"), data.speed)
-    holding = ride.road_holding(analysis, car)
-    return {"q1": ride.weighted_rms(analysis, car), "q2": holding.front.ratio, "q3": holding.front.lift_off_probability}
+    if lab == "lab5":
+        analysis = ride.random_response(car, roads.iso8608("C"), data.speed)
+        holding = ride.road_holding(analysis, car)
+        return {"q1": ride.weighted_rms(analysis, car), "q2": holding.front.ratio, "q3": holding.front.lift_off_probability}
+    # lab6: the wheel load by the lever rule, and the pothole, bump-stop and skyhook rides the exercises name
+    wheel_load = car.mass * G * rear.cg_distance / wheelbase / 2 + front.unsprung_mass * G
+    pothole = vdm.simulate(car, roads.pothole(0.06, 0.6, 5.0), data.speed, 2.0)
+    stopped = dataclasses.replace(car, front=dataclasses.replace(front, bump_stop=vdm.Stop(0.020, 10 * front.spring_stiffness)))
+    bump = vdm.simulate(stopped, roads.bump(0.05, 0.5, 5.0), data.speed, 2.0)
+    compression = -bump.get("front_suspension_deflection").min()
+    skyhook = vdm.simulate(car, roads.iso8608("C"), data.speed, 10.0, controller=vdm.active.skyhook(2000))
+    return {"q1": wheel_load, "q2": wheel_load - pothole.get("front_tire_force").max(), "q3": 10 * front.spring_stiffness * (compression - 0.020),
+            "q4": ride.time_measures(skyhook, car).comfort}
 
 
 # (question, factor applied to the right answer or a wrong value of its own, words the feedback must hold)
@@ -76,6 +86,7 @@ SLIPS = {
     "lab4": [("q1", math.sqrt(2), "A^2 / 2"), ("q2", 3.6, "the speed in m/s"), ("q3", 1000, "millimetres or metres?"),
              ("q4", 1.1, "none of the usual slips")],
     "lab5": [("q1", 1.1, "none of the usual slips"), ("q2", 2, "per wheel or per axle?"), ("q3", 100, "not a percentage")],
+    "lab6": [("q1", 1 / G, "not a mass in kilograms"), ("q2", -1, "the sign"), ("q3", 2, "per wheel or per axle?"), ("q4", 1.1, "none of the usual slips")],
 }
 
 TAMPER = '''

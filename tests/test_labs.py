@@ -138,3 +138,41 @@ def test_recorded_never_says_right_and_verdict_never_gives_a_direction(capsys):
     assert verdict(290.0, 289.0, "mm", 0.01)[0]
     assert verdict(0.289, 289.0, "mm", 0.01)[1] == "not right: millimetres or metres?"
     assert {hint for _, hint in unit_slips("Hz")} >= {"hertz or radians per second? f = omega / (2 pi)"}
+
+
+LAB6_STUDENTS = [f"s{k:03d}" for k in range(1, 13)]
+
+
+def _lab6_answers(student: str) -> tuple[float, float, float]:
+    """Lab 6's simulated answers for ``student``: the smallest front contact force over the pothole [N],
+    the largest front bump-stop force [N] and the skyhook car's a_w [m/s^2] (the rides the exercises name)."""
+    data = student_data(student)
+    car = data.vehicle
+    pothole = vdm.simulate(car, roads.pothole(0.06, 0.6, 5.0), data.speed, 2.0)
+    contact = vdm.static_deflection(car).front_wheel_load - pothole.get("front_tire_force").max()
+    stopped = dataclasses.replace(car, front=dataclasses.replace(car.front, bump_stop=vdm.Stop(0.020, 10 * car.front.spring_stiffness)))
+    stop_force = vdm.simulate(stopped, roads.bump(0.05, 0.5, 5.0), data.speed, 2.0).get("front_stop_force").max()
+    comfort = ride.time_measures(vdm.simulate(car, roads.iso8608("C"), data.speed, 10.0, controller=vdm.active.skyhook(2000)), car).comfort
+    return contact, stop_force, comfort
+
+
+def test_lab6_every_students_pothole_pulls_the_linear_tyre_and_the_bump_reaches_the_stop():
+    """Exercises 2 and 3 are well posed for every student: the linear tyre pulls (contact force < 0, a value
+    the 2 % tolerance can grade), the stop is reached; and skyhook lowers a_w (the summary's claim)."""
+    for student in LAB6_STUDENTS:
+        contact, stop_force, comfort = _lab6_answers(student)
+        assert contact < -500, student
+        assert stop_force > 200, student
+        data = student_data(student)
+        passive = ride.time_measures(vdm.simulate(data.vehicle, roads.iso8608("C"), data.speed, 10.0), data.vehicle).comfort
+        assert 0.4 * passive < comfort < 0.85 * passive, student
+
+
+def test_lab6_a_friends_answers_are_mostly_not_yours():
+    """Lab 6's graded numbers differ between students by more than the tolerance for most pairs: copying a
+    friend's notebook fails most of the exercises (a pair with the same speed may share one exercise's answer)."""
+    answers = np.array([_lab6_answers(student) for student in LAB6_STUDENTS])
+    pairs = [(i, j) for i in range(len(LAB6_STUDENTS)) for j in range(i + 1, len(LAB6_STUDENTS))]
+    for i, j in pairs:
+        close = np.abs(answers[i] - answers[j]) <= 0.02 * np.abs(answers[j])
+        assert close.sum() <= 1, (LAB6_STUDENTS[i], LAB6_STUDENTS[j], answers[i], answers[j])

@@ -83,15 +83,22 @@ def foh_gains(eigenvalues: np.ndarray, step: float) -> tuple[np.ndarray, np.ndar
     e = np.expm1(x)
     g1 = step * e / x
     small = np.abs(x) < 1e-2
-    with np.errstate(invalid="ignore", divide="ignore"):
-        g2 = step * (e - x) / x**2
-    if small.any():  # the series only where it is needed (the nonlinear car calls this for every switch it locates)
-        g2[small] = step * np.polyval(_G2_SERIES, x[small])
+    if not small.any():
+        return np.exp(x), g1, step * (e - x) / (x * x)
+    # the series where the subtraction would lose digits (the nonlinear car calls this for every switch it locates,
+    # so no errstate context and no polyval: both cost more than the arithmetic)
+    safe = np.where(small, 1.0, x)
+    g2 = step * (e - x) / (safe * safe)
+    xs = x[small]
+    series = _G2_SERIES[0]
+    for coefficient in _G2_SERIES[1:]:
+        series = series * xs + coefficient
+    g2[small] = step * series
     return np.exp(x), g1, g2
 
 
-#: Coefficients of ``g2 / h = sum_{n=0}^{8} x^n / (n + 2)!``, highest power first (:func:`numpy.polyval`, Horner).
-_G2_SERIES = np.array([1.0 / math.factorial(n + 2) for n in range(8, -1, -1)])
+#: Coefficients of ``g2 / h = sum_{n=0}^{8} x^n / (n + 2)!``, highest power first (Horner's rule).
+_G2_SERIES = tuple(1.0 / math.factorial(n + 2) for n in range(8, -1, -1))
 
 
 def propagate_modes(basis: ModalBasis, u: np.ndarray, step: float, initial: np.ndarray) -> np.ndarray:

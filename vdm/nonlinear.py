@@ -38,7 +38,7 @@ tyre touches, which controller branch is active) the car is a linear system with
 a constant term, solved exactly for a road linear between samples, as the linear
 path does (:func:`vdm.discrete.discretise_foh`, one set of matrices per regime,
 cached). When the regime changes within a step, the switching instant is found
-(Brent's method on the exact solution of the old regime, to 1e-10 of the step)
+(regula falsi on the exact solution of the old regime, to about 1e-10 of the step)
 and the step is finished in the new regime. So the only errors are the road's
 piecewise-linear sampling, the same as the linear path's, and the location of
 the switches: no integrator tolerance to tune, and a car that never leaves its
@@ -48,10 +48,8 @@ first regime gives the linear result to round-off.
 from __future__ import annotations
 
 import dataclasses
-import functools
 
 import numpy as np
-import scipy.optimize
 
 from .discrete import _modal_recursion, discretise_foh, foh_gains
 from .model import matrices
@@ -93,10 +91,90 @@ def _law(vehicle: Vehicle, axle: Axle, lever: float, wheel: int, side: str) -> _
                     getattr(static_deflection(vehicle), f"{side}_wheel_load") * wheels, wheel, output_map(vehicle).position[row(f"{side}_suspension_deflection")])
 
 
-@functools.lru_cache(maxsize=64)
+@dataclasses.dataclass(frozen=True)
+class _SwitchTable:
+    """The car's own switching functions, ``s = W x + R road + c`` (one row each), and what each row's sign means.
+
+    Per axle, in this order where they apply: the extension rate ``d'`` (bump and rebound
+    damping differ; positive: rebound), the bump stop's penetration ``-d - e_b`` and the
+    rebound stop's ``d - e_r`` (positive: in contact), the tyre's unloading
+    ``k_t (y_r - y_p) - N_0`` (lift-off allowed; positive: in the air). The regime of the
+    car's own elements is the sign pattern of these rows (:meth:`regime`); all are affine
+    in the state and the road, so a whole block of samples is tested with one product.
+    """
+
+    state: np.ndarray     # W (s, 8)
+    road: np.ndarray      # R (s, 2)
+    constant: np.ndarray  # c (s,)
+    meaning: tuple        # per row: (axle 0 front / 1 rear, "rebound" | "bump_stop" | "rebound_stop" | "lift_off")
+
+    def values(self, x: np.ndarray, road: np.ndarray) -> np.ndarray:
+        """(s,) for one state (8,) and its road (2,); (m, s) for (m, 8) and (m, 2)."""
+        return x @ self.state.T + road @ self.road.T + self.constant
+
+    def regime(self, positive) -> tuple:
+        """``((damper, stop, contact) front, (...) rear)`` from the signs of :meth:`values` (True: > 0).
+
+        damper 0 bump / 1 rebound; stop -1 bump / 0 none / 1 rebound; contact 1 on the road / 0 in the air.
+        """
+        axles = [[0, 0, 1], [0, 0, 1]]
+        for (side, kind), on in zip(self.meaning, positive):
+            if on:
+                if kind == "rebound":
+                    axles[side][0] = 1
+                elif kind == "bump_stop":
+                    axles[side][1] = -1
+                elif kind == "rebound_stop":
+                    axles[side][1] = 1
+                else:
+                    axles[side][2] = 0
+        return tuple(map(tuple, axles))
+
+
+def _switch_table(laws) -> _SwitchTable:
+    rows = []
+    for side, law in enumerate(laws):
+        position = np.concatenate([law.deflection, np.zeros(4)])
+        velocity = np.concatenate([np.zeros(4), law.deflection])
+        if law.rebound_damping != law.bump_damping:  # one regime if both ways damp alike
+            rows.append((velocity, 0.0, 0.0, (side, "rebound")))
+        if law.bump_stop is not None:
+            rows.append((-position, 0.0, -law.bump_stop[0], (side, "bump_stop")))
+        if law.rebound_stop is not None:
+            rows.append((position, 0.0, -law.rebound_stop[0], (side, "rebound_stop")))
+        if law.lift_off:
+            tyre = np.zeros(8)
+            tyre[law.wheel] = law.tire
+            rows.append((tyre, -law.tire, -law.static_tire_load, (side, "lift_off")))
+    road = np.zeros((len(rows), 2))
+    for i, (_, r, _, (side, _)) in enumerate(rows):
+        road[i, side] = r
+    state = np.array([r[0] for r in rows]).reshape(len(rows), 8)
+    return _SwitchTable(state, road, np.array([r[2] for r in rows], dtype=float), tuple(r[3] for r in rows))
+
+
+_LAWS: dict = {}
+
+
+def _car(vehicle: Vehicle) -> tuple[tuple[_AxleLaw, _AxleLaw], _SwitchTable]:
+    """Both axles' laws and the switching table, cached by the vehicle object's identity.
+
+    Called for every switching test of a ride (thousands of times): hashing the nested
+    frozen dataclass each time cost more than the test itself. The cache holds the
+    vehicle, so its id cannot be reused while it is cached.
+    """
+    cached = _LAWS.get(id(vehicle))
+    if cached is None or cached[0] is not vehicle:
+        if len(_LAWS) >= 64:
+            _LAWS.clear()
+        laws = (_law(vehicle, vehicle.front, vehicle.front.cg_distance, 2, "front"),
+                _law(vehicle, vehicle.rear, -vehicle.rear.cg_distance, 3, "rear"))
+        cached = _LAWS[id(vehicle)] = (vehicle, laws, _switch_table(laws))
+    return cached[1], cached[2]
+
+
 def _laws(vehicle: Vehicle) -> tuple[_AxleLaw, _AxleLaw]:
-    return (_law(vehicle, vehicle.front, vehicle.front.cg_distance, 2, "front"),
-            _law(vehicle, vehicle.rear, -vehicle.rear.cg_distance, 3, "rear"))
+    return _car(vehicle)[0]
 
 
 def _extension(law: _AxleLaw, x: np.ndarray) -> tuple[float, float]:
@@ -104,26 +182,10 @@ def _extension(law: _AxleLaw, x: np.ndarray) -> tuple[float, float]:
     return x[..., :4] @ law.deflection, x[..., 4:] @ law.deflection
 
 
-def _axle_regime(law: _AxleLaw, x: np.ndarray, road: float) -> tuple[int, int, int]:
-    """(damper: 0 bump / 1 rebound, stop: -1 bump / 0 none / 1 rebound, tyre: 1 contact / 0 off)."""
-    d, d_rate = _extension(law, x)
-    # rebound while extending (at rest the damper force is 0 either way); one regime if both ways damp alike
-    damper = 1 if (d_rate > 0 and law.rebound_damping != law.bump_damping) else 0
-    stop = 0
-    if law.bump_stop is not None and d < -law.bump_stop[0]:
-        stop = -1
-    elif law.rebound_stop is not None and d > law.rebound_stop[0]:
-        stop = 1
-    contact = 1
-    if law.lift_off and law.tire * (x[law.wheel] - road) > law.static_tire_load:
-        contact = 0
-    return damper, stop, contact
-
-
 def regime_of(vehicle: Vehicle, x: np.ndarray, road: np.ndarray, controller=None) -> tuple:
     """The regime (a hashable key) of the car in state ``x`` over road heights ``road`` (front, rear) [m]."""
-    front, rear = _laws(vehicle)
-    key = (_axle_regime(front, x, road[0]), _axle_regime(rear, x, road[1]))
+    table = _car(vehicle)[1]
+    key = table.regime(table.values(np.asarray(x), np.asarray(road)) > 0)
     if controller is not None:
         key += (controller.regime(vehicle, x),)
     return key
@@ -252,36 +314,19 @@ def rates(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=No
 
 
 def _switching(vehicle: Vehicle, x: np.ndarray, road: np.ndarray, controller=None) -> np.ndarray:
-    """One state (8,) and its road (2,): the switching values (s,); many states (m, 8) and roads (m, 2): (m, s)."""
-    x, road = np.asarray(x), np.asarray(road)
-    if x.ndim == 2:
-        columns = _switching_columns(vehicle, x, road, controller)
-        return np.column_stack(columns) if columns else np.zeros((x.shape[0], 0))
-    return np.array(_switching_columns(vehicle, x, road, controller))
+    """The switching values: the car's own (:class:`_SwitchTable`), then the controller's.
 
-
-def _switching_columns(vehicle: Vehicle, x: np.ndarray, road: np.ndarray, controller=None) -> list:
-    """The switching functions at ``x``: the regime is the sign pattern of these (see :func:`regime_of`).
-
-    Per axle: the extension rate (if bump and rebound damping differ), the penetration of
-    each stop (``-d - e_b``, ``d - e_r``), the tyre's unloading (``k_t (y_r - y_p) - N_0``)
-    if it may lift off; then the controller's.
+    One state (8,) and its road (2,): (s,); many states (m, 8) and roads (m, 2): (m, s).
+    The regime (:func:`regime_of`) is constant while no value changes sign.
     """
-    values = []
-    for side, law in enumerate(_laws(vehicle)):
-        height = road[..., side]
-        d, d_rate = _extension(law, x)
-        if law.rebound_damping != law.bump_damping:
-            values.append(d_rate)
-        if law.bump_stop is not None:
-            values.append(-d - law.bump_stop[0])
-        if law.rebound_stop is not None:
-            values.append(d - law.rebound_stop[0])
-        if law.lift_off:
-            values.append(law.tire * (x[..., law.wheel] - height) - law.static_tire_load)
-    if controller is not None:
-        values.extend(controller.switching(vehicle, x))
-    return values
+    x, road = np.asarray(x), np.asarray(road)
+    values = _car(vehicle)[1].values(x, road)
+    if controller is None:
+        return values
+    extra = controller.switching(vehicle, x)
+    if not len(extra):
+        return values
+    return np.concatenate([values, extra]) if x.ndim == 1 else np.column_stack([values, *extra])
 
 
 class _Regime:
@@ -306,26 +351,55 @@ class _Regime:
         if length <= 0.0:
             return x
         if cache or not self.modal:
-            cached = self._steps.get(length)
-            if cached is None:
-                cached = self._matrices(length)
-                if len(self._steps) < 64:
-                    self._steps[length] = cached
-            transition, g1, g2 = cached
+            transition, g1, g2 = self._step(length)
             return transition @ x + g1 @ a + g2 @ (b - a)
         mu, g1, g2 = foh_gains(self.eigenvalues, length)
         z = mu * (self.inverse @ x) + (self.drive @ a) * g1 + (self.drive @ (b - a)) * g2
         return (self.vectors @ z).real
+
+    def path(self, x: np.ndarray, a: np.ndarray, b: np.ndarray, length: float):
+        """``state(fraction)``: :meth:`advance` over ``fraction`` of ``length``, the input on its way from ``a`` to ``b``.
+
+        For locating a switch: the modal coordinates of ``x`` and of the inputs are taken
+        once, so each evaluation costs one :func:`foh_gains` and one 8 x 8 product.
+        """
+        if not self.modal:
+            return lambda fraction: self.advance(x, a, a + fraction * (b - a), fraction * length)
+        z0, da, db = self.inverse @ x, self.drive @ a, self.drive @ (b - a)
+
+        def state(fraction: float) -> np.ndarray:
+            if fraction <= 0.0:
+                return x
+            mu, g1, g2 = foh_gains(self.eigenvalues, fraction * length)
+            return (self.vectors @ (mu * z0 + g1 * da + (fraction * g2) * db)).real
+
+        return state
 
     def propagate(self, x: np.ndarray, inputs: np.ndarray, step: float) -> np.ndarray:
         """States after each of ``len(inputs) - 1`` whole steps from ``x`` (modal regimes only), vectorised over time.
 
         ``inputs`` (m + 1, 3): the road samples and the constant 1, linear between samples.
         """
+        if inputs.shape[0] <= SHORT_BLOCK + 1:  # a few steps: a loop of 8 x 8 products is cheaper than a filter per mode
+            transition, g1, g2 = self._step(step)
+            forcing = inputs[:-1] @ (g1 - g2).T + inputs[1:] @ g2.T
+            states = np.empty((forcing.shape[0], 8))
+            for k in range(forcing.shape[0]):
+                x = states[k] = transition @ x + forcing[k]
+            return states
         mu, g1, g2 = self._gains.get(step) or self._gains.setdefault(step, foh_gains(self.eigenvalues, step))
         driven = inputs @ self.drive.T  # (m + 1, 8)
         forcing = driven[:-1] * (g1 - g2) + driven[1:] * g2
         return _modal_recursion(mu, self.vectors, forcing, self.inverse @ x)[1:]
+
+    def _step(self, length: float):
+        """``Phi, G1, G2`` of a step of ``length``, kept for the 64 lengths first asked for."""
+        cached = self._steps.get(length)
+        if cached is None:
+            cached = self._matrices(length)
+            if len(self._steps) < 64:
+                self._steps[length] = cached
+        return cached
 
     def _matrices(self, length: float):
         """``Phi, G1, G2`` of one step of ``length`` [s] (:func:`vdm.discrete.discretise_foh`)."""
@@ -342,8 +416,8 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     Runs of samples in one regime are propagated at once (the modal recursion of the
     linear path, in blocks that double while the regime holds); the first sample whose
     switching functions change sign is taken again step by step, and within that step
-    the change is located on the old regime's exact path (Brent's method on the
-    switching function that changed sign).
+    the change is located on the old regime's exact path (regula falsi, Illinois, on the
+    switching value that changed sign).
     """
     regimes: dict = {}
 
@@ -361,20 +435,26 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     while k < n - 1:
         key = regime_of(vehicle, x, u[k], controller)
         law = regime(key)
+        known = None  # what the block scan already knows of the step with the switch
         if law.modal:
             m = min(block, n - 1 - k)
             ahead = law.propagate(x, inputs[k:k + m + 1], dt)  # samples k+1 .. k+m
-            signs = _switching(vehicle, x, u[k], controller) > 0
-            flips = np.flatnonzero(np.any((_switching(vehicle, ahead, u[k + 1:k + m + 1], controller) > 0) != signs, axis=1)) if signs.size else np.array([], dtype=int)
+            begin = _switching(vehicle, x, u[k], controller)
+            values = _switching(vehicle, ahead, u[k + 1:k + m + 1], controller)
+            flips = np.flatnonzero(np.any((values > 0) != (begin > 0), axis=1)) if begin.size else np.array([], dtype=int)
             stay = m if flips.size == 0 else int(flips[0])
             if stay:
                 states[k + 1:k + stay + 1] = ahead[:stay]
-                x, k = ahead[stay - 1], k + stay
+                x, k, begin = ahead[stay - 1], k + stay, values[stay - 1]
             if flips.size == 0:
                 block *= 2
                 continue
             block = FIRST_BLOCK
-        x = _one_step(vehicle, controller, regime, x, u[k], u[k + 1], dt)  # the step with the switch
+            if stay:
+                key = regime_of(vehicle, x, u[k], controller)
+            if regime(key) is law:
+                known = (ahead[stay], begin, values[stay])  # the old regime's whole step and its switching values
+        x = _one_step(vehicle, controller, regime, x, u[k], u[k + 1], dt, known)  # the step with the switch
         states[k + 1] = x
         k += 1
     return states
@@ -383,21 +463,34 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
 FIRST_BLOCK = 8
 """Samples propagated at once after a regime change; doubled while the regime holds."""
 
+SHORT_BLOCK = 64
+"""Blocks of up to this many steps are stepped with the step's matrices; longer ones by the modal filters."""
 
-def _one_step(vehicle, controller, regime, x, u0, u1, dt) -> np.ndarray:
-    """One step from road sample ``u0`` to ``u1``, switching regime where the path crosses a switching surface."""
+
+def _one_step(vehicle, controller, regime, x, u0, u1, dt, known=None) -> np.ndarray:
+    """One step from road sample ``u0`` to ``u1``, switching regime where the path crosses a switching surface.
+
+    ``known``: ``(end state, switching values at the start, at the end)`` of the whole step in
+    the regime at its start, when the caller has them already.
+    """
     start = 0.0  # fraction of the step done
     for _ in range(16):  # at most this many regime changes in one step
-        key = regime_of(vehicle, x, _lerp(u0, u1, start), controller)
+        road = _lerp(u0, u1, start)
+        key = regime_of(vehicle, x, road, controller)
         law = regime(key)
-        a, b = np.append(_lerp(u0, u1, start), 1.0), np.append(u1, 1.0)
+        a, b = np.append(road, 1.0), np.append(u1, 1.0)
         length = (1.0 - start) * dt
-        candidate = law.advance(x, a, b, length, cache=start == 0.0)
+        if start == 0.0 and known is not None:
+            candidate, begin, end = known
+        else:
+            candidate = law.advance(x, a, b, length, cache=start == 0.0)
+            begin, end = None, None
         if regime_of(vehicle, candidate, u1, controller) == key:
             return candidate
-        fraction = _first_switch(vehicle, controller, law, x, a, b, length, _lerp(u0, u1, start), u1)
+        path = law.path(x, a, b, length)
+        fraction = _first_switch(vehicle, controller, key, path, road, u1, begin, end)
         part = max(fraction, SWITCH_TOLERANCE)
-        x = law.advance(x, a, a + part * (b - a), part * length)
+        x = path(part)
         start += part * (1.0 - start)
         if start >= 1.0 - SWITCH_TOLERANCE:
             break
@@ -408,31 +501,71 @@ def _lerp(u0, u1, fraction):
     return u0 + fraction * (u1 - u0)
 
 
-def _first_switch(vehicle, controller, law: _Regime, x, a, b, length, road0, road1) -> float:
-    """Fraction of ``length`` at which the path of ``law`` from ``x`` first crosses a switching surface (just past it)."""
-    def switching(fraction):
-        moved = law.advance(x, a, a + fraction * (b - a), fraction * length)
-        return _switching(vehicle, moved, _lerp(road0, road1, fraction), controller)
+def _first_switch(vehicle, controller, key, path, road0, road1, begin=None, end=None) -> float:
+    """Fraction of the step at which ``path`` (:meth:`_Regime.path`) first crosses a switching surface (just past it).
 
-    begin, end = switching(0.0), switching(1.0)
+    :func:`_past_root` on each switching value that changed sign over the step, to about
+    :data:`SWITCH_TOLERANCE`; the earliest root wins. The car's own values are affine in
+    the state (:class:`_SwitchTable`): each evaluation takes one row of it.
+    """
+    table = _car(vehicle)[1]
+    own = table.constant.size
+
+    def value(fraction: float, i: int) -> float:
+        moved, road = path(fraction), _lerp(road0, road1, fraction)
+        if i < own:
+            return float(table.state[i] @ moved + table.road[i] @ road + table.constant[i])
+        return float(_switching(vehicle, moved, road, controller)[i])
+
+    if begin is None:
+        begin, end = _switching(vehicle, path(0.0), road0, controller), _switching(vehicle, path(1.0), road1, controller)
     changed = np.flatnonzero(np.sign(begin) != np.sign(end))
     if changed.size == 0:
         # the regime left and came back within the step: bisect on the regime itself
-        return _bisect_regime(vehicle, controller, law, x, a, b, length, road0, road1)
+        return _bisect_regime(vehicle, controller, key, path, road0, road1)
     earliest = 1.0
-    for i in changed:  # Brent's method on each switching function that changed sign; the first root wins
-        root = scipy.optimize.brentq(lambda fraction: switching(fraction)[i], 0.0, 1.0, xtol=SWITCH_TOLERANCE, rtol=4 * np.finfo(float).eps)
-        earliest = min(earliest, root)
-    return min(1.0, earliest + SWITCH_TOLERANCE)  # just past the surface: the new regime
+    for i in changed:
+        earliest = min(earliest, _past_root(lambda fraction: value(fraction, int(i)), float(begin[i]), float(end[i])))
+    return earliest
 
 
-def _bisect_regime(vehicle, controller, law: _Regime, x, a, b, length, road0, road1) -> float:
-    key = regime_of(vehicle, x, road0, controller)
+def _past_root(function, at_start: float, at_end: float) -> float:
+    """A fraction just past the root of ``function`` on [0, 1] (within :data:`SWITCH_TOLERANCE`, on the end's side).
+
+    The Illinois variant of regula falsi from the values at both ends (known already, so
+    its first estimate costs one evaluation): superlinear on the smooth switching values
+    of one step, usually three or four evaluations, and it keeps the root bracketed.
+    """
+    low, high, f_low, f_high, kept = 0.0, 1.0, at_start, at_end, 0
+    for _ in range(MAX_BISECTION_STEPS + 20):
+        if high - low < SWITCH_TOLERANCE:
+            break
+        guess = (low * f_high - high * f_low) / (f_high - f_low)
+        if not low < guess < high:
+            guess = 0.5 * (low + high)
+        value = function(guess)
+        if value == 0.0:
+            return min(1.0, guess + SWITCH_TOLERANCE)
+        if (value > 0) == (f_high > 0):
+            high, f_high = guess, value
+            if kept == -1:
+                f_low *= 0.5  # the low end was kept twice: halve its value (Illinois)
+            kept = -1
+        else:
+            low, f_low = guess, value
+            if kept == 1:
+                f_high *= 0.5
+            kept = 1
+        if abs(value) <= SWITCH_TOLERANCE * (abs(at_start) + abs(at_end)):  # within about the tolerance of the root
+            return guess if (value > 0) == (at_end > 0) else min(1.0, guess + SWITCH_TOLERANCE)
+    return high
+
+
+def _bisect_regime(vehicle, controller, key, path, road0, road1) -> float:
     low, high = 0.0, 1.0
     for _ in range(MAX_BISECTION_STEPS):
         middle = 0.5 * (low + high)
-        moved = law.advance(x, a, a + middle * (b - a), middle * length)
-        if regime_of(vehicle, moved, _lerp(road0, road1, middle), controller) == key:
+        if regime_of(vehicle, path(middle), _lerp(road0, road1, middle), controller) == key:
             low = middle
         else:
             high = middle

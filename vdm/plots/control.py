@@ -28,8 +28,9 @@ from ..statics import static_deflection
 from ..time_response import TimeResponse
 from .theme import apply_theme, output_label, shown_unit
 
-#: Colour of each car on the Control screen, by its label's first word.
+#: Colour of each car on the Control screen, by its label's first word; other labels take :data:`OTHER_COLOURS` in turn.
 CAR_COLOURS = {"passive": "#555555", "skyhook": "#1f77b4", "groundhook": "#2ca02c", "LQR": "#d62728"}
+OTHER_COLOURS = ("#555555", "#1f77b4", "#ff7f0e", "#9467bd")
 
 #: The short axis title of each row (the full output label is written above the row).
 AXIS_WORDS = ("body acc.", "susp. travel", "tyre force", "actuator")
@@ -56,8 +57,8 @@ def controlled_rides(rides: Sequence[tuple[str, TimeResponse]], vehicle: Vehicle
         raise ValueError(f"axle must be 'front' or 'rear', got {axle!r}")
     rows = _row_outputs(axle)
     figure = make_subplots(rows=4, cols=1, shared_xaxes=True, vertical_spacing=0.04)
-    for label, response in rides:
-        colour = CAR_COLOURS.get(label.split(" ")[0], "#444444")
+    for number, (label, response) in enumerate(rides):
+        colour = CAR_COLOURS.get(label.split(" ")[0], OTHER_COLOURS[number % len(OTHER_COLOURS)])
         for index, (name, quantity) in enumerate(rows, 1):
             unit, factor = shown_unit(name, quantity)
             figure.add_trace(go.Scatter(x=response.time, y=factor * response.get(name, quantity), name=label, legendgroup=label, showlegend=index == 1,
