@@ -13,7 +13,7 @@ STAMP := $(VENV)/.installed
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e ".[app,grade,test]"
+	$(PY) -m pip install --quiet -e ".[app,grade,hub,test]"
 	touch $(STAMP)
 
 dashboard: $(STAMP)

@@ -66,6 +66,16 @@ def _labs(args) -> int:
     return 0
 
 
+def _hub(args) -> int:
+    from .hub import HubError, run
+
+    try:
+        return run(args.port, args.config)
+    except HubError as error:
+        print(f"vdm hub: {error}", file=sys.stderr)
+        return 2
+
+
 def _integer_argument(text: str) -> int:
     """argparse type: a whole number, refused with a one-line message otherwise."""
     try:
@@ -102,6 +112,12 @@ def build_parser() -> argparse.ArgumentParser:
     labs.add_argument("--course", default="course", help="the nbgrader course folder (default: course)")
     labs.add_argument("--out", default="notebooks/labs", help="where the student notebooks go (default: notebooks/labs)")
     labs.set_defaults(run=_labs)
+    hub = commands.add_parser("hub", help="JupyterHub for a department: a server per student on the dashboard, labs through nbgrader's exchange",
+                              description="Configuration by environment variables (see vdm.hub.SETTINGS and README, Serving a department); "
+                                          "VDM_HUB_CLASS_LIST is required.")
+    hub.add_argument("--port", type=_integer_argument, default=None, help="port of the hub (default VDM_HUB_PORT, else 8000)")
+    hub.add_argument("--config", default=None, metavar="FILE", help="a JupyterHub configuration (default deploy/jupyterhub/jupyterhub_config.py)")
+    hub.set_defaults(run=_hub)
     return parser
 
 

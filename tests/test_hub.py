@@ -1,0 +1,319 @@
+"""The department's hub (issue 14), against a real JupyterHub started here by ``python -m vdm hub``: no mocks.
+
+Students of a class list log in over HTTP with a password chosen on first use and each gets a
+server of their own (an OS account, a cgroup) opened on the dashboard; strangers and wrong
+passwords are refused; one student cannot open another's server or API; the teacher releases
+a lab through nbgrader's exchange, a student fetches, answers and submits it, the teacher
+collects and autogrades it; a student changes a value in headless Chromium through the hub; an
+idle server is culled; stopping the hub stops every server. Needs root (accounts are created
+with useradd) and npm (the proxy); fails, never skips, without them.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import re
+import secrets
+import shutil
+import signal
+import stat
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import pytest
+import requests
+
+from hub_client import HubUser
+from servers import free_port, wait_for_port
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def processes_of(users) -> list[str]:
+    """``ps`` lines of processes running as any of ``users``."""
+    table = subprocess.run(["ps", "-ww", "-eo", "user:32,pid,args"], capture_output=True, text=True).stdout.splitlines()
+    return [line for line in table[1:] if line.split(None, 1)[0] in users]
+
+
+class Hub:
+    """A hub started with ``python -m vdm hub`` in its own process group, with its class and accounts."""
+
+    def __init__(self, log: Path, idle_timeout: int = 3600, cull_every: int = 60, students: int = 3, proxy: str | None = None):
+        tag = secrets.token_hex(2)
+        # not under pytest's own temporary folder (mode 700): the students' accounts must reach their homes and the exchange
+        folder = Path(tempfile.mkdtemp(prefix=f"vdm-hub-test-{tag}-"))
+        self.students = [f"vdmt{tag}{chr(97 + k)}" for k in range(students)]
+        self.teacher = f"vdmt{tag}t"
+        self.folder, self.port = folder, free_port()
+        (folder / "class.txt").write_text("# the test's class\n" + "\n".join(self.students) + "\n")
+        self.env = dict(os.environ, VDM_HUB_STATE=str(folder / "state"), VDM_HUB_CLASS_LIST=str(folder / "class.txt"), VDM_HUB_TEACHER=self.teacher,
+                        VDM_HUB_HOMES=str(folder / "homes"), VDM_HUB_IDLE_TIMEOUT=str(idle_timeout), VDM_HUB_CULL_EVERY=str(cull_every))
+        if proxy:
+            self.env["VDM_HUB_PROXY"] = proxy
+        (folder / "homes").mkdir()
+        os.chmod(folder, 0o755)
+        os.chmod(folder / "homes", 0o755)
+        self.url = f"http://127.0.0.1:{self.port}"
+        self.log = log  # kept after the hub's folder is removed
+        self.process = None
+
+    def start(self) -> "Hub":
+        self.process = subprocess.Popen([sys.executable, "-m", "vdm", "hub", "--port", str(self.port)], env=self.env, cwd=self.folder,
+                                        stdin=subprocess.DEVNULL, stdout=open(self.log, "w"), stderr=subprocess.STDOUT, start_new_session=True)
+        wait_for_port(self.port, self.process, timeout=180)  # the proxy listens before the hub has added its route
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline:
+            with contextlib.suppress(requests.RequestException):
+                if requests.get(f"{self.url}/hub/health", timeout=5).status_code == 200:
+                    return self
+            time.sleep(0.5)
+        raise TimeoutError(f"{self.url}/hub/health did not answer 200 within 120 s")
+
+    def user(self, name: str) -> HubUser:
+        return HubUser(self.url, name, f"{name}-pass-{name[-1]}")
+
+    def stop(self, timeout: float = 60.0) -> float:
+        """SIGTERM the hub, wait for it; the seconds it took."""
+        started = time.monotonic()
+        if self.process is not None and self.process.poll() is None:
+            os.kill(self.process.pid, signal.SIGTERM)
+            try:
+                self.process.wait(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                os.killpg(self.process.pid, signal.SIGKILL)
+                raise
+        return time.monotonic() - started
+
+    def cleanup(self) -> None:
+        with contextlib.suppress(Exception):
+            self.stop()
+        with contextlib.suppress(ProcessLookupError, TypeError):
+            os.killpg(self.process.pid, signal.SIGKILL)
+        for name in [*self.students, self.teacher]:
+            for line in processes_of({name}):
+                with contextlib.suppress(ProcessLookupError):
+                    os.kill(int(line.split()[1]), signal.SIGKILL)
+            subprocess.run(["userdel", "--remove", name], capture_output=True)
+            for hierarchy in ("memory", "cpu"):
+                with contextlib.suppress(OSError):
+                    os.rmdir(f"/sys/fs/cgroup/{hierarchy}/vdm-hub/{name}")
+        shutil.rmtree(self.folder, ignore_errors=True)
+
+
+@pytest.fixture(scope="module")
+def passable():
+    """Let the students' accounts run this Python (traverse, not list, the directories on its way), as README says."""
+    assert os.geteuid() == 0, "the hub tests create OS accounts: run them as root (CI does)"
+    from vdm.hub import blocked_directories, reachable_environment
+
+    import sysconfig
+    import vdm
+
+    blocked = blocked_directories([sys.executable, sysconfig.get_paths()["stdlib"], sysconfig.get_paths()["purelib"], vdm.__file__, ROOT / "deploy"])
+    modes = {d: os.stat(d).st_mode for d in blocked}
+    for directory in blocked:
+        os.chmod(directory, stat.S_IMODE(modes[directory]) | 0o001)
+    reachable_environment()  # the hub's own check now passes
+    yield
+    for directory, mode in modes.items():
+        os.chmod(directory, stat.S_IMODE(mode))
+
+
+@pytest.fixture(scope="module")
+def proxy_path(tmp_path_factory):
+    """configurable-http-proxy installed once from the npm registry (as ``vdm hub`` does), for every hub of the module."""
+    from vdm.hub import proxy
+
+    return str(proxy(tmp_path_factory.mktemp("proxy")))
+
+
+@pytest.fixture(scope="module")
+def hub(passable, proxy_path, tmp_path_factory):
+    running = Hub(tmp_path_factory.mktemp("hub-log") / "hub.log", proxy=proxy_path).start()
+    yield running
+    running.cleanup()
+
+
+def logged_in(hub: Hub, name: str) -> HubUser:
+    user = hub.user(name)
+    reply = user.log_in()
+    assert reply.status_code == 200, (reply.status_code, reply.url)
+    user.wait_for_server()
+    return user
+
+
+def test_three_students_log_in_and_each_gets_their_own_dashboard(hub):
+    users = [logged_in(hub, name) for name in hub.students]
+    for user in users:
+        page = user.get(f"/user/{user.name}/")  # the server's default URL: the dashboard through Voila's server extension
+        assert page.status_code == 200 and page.url.endswith(f"/user/{user.name}/voila/render/dashboard.ipynb"), page.url
+        assert "application/vnd.jupyter.widget-view+json" in page.text  # the dashboard's widget output was rendered
+        assert "vdm-stopped" in page.text  # the vdm Voila template (its dead-kernel notice)
+    running = processes_of(set(hub.students))
+    for name in hub.students:  # each server runs as its own OS account
+        assert any(line.startswith(name) and "jupyterhub-singleuser" in line for line in running), (name, running)
+    from vdm.hub.limits import CgroupLimits
+
+    limits = CgroupLimits.available()
+    log = hub.log.read_text()
+    if limits is None:
+        assert "not limited: no writable memory and cpu cgroup" in log
+    else:
+        for name in hub.students:
+            assert limits.memory_limit(name) == 2**30  # 1G, VDM_HUB_MEM_LIMIT's default
+            server = next(int(line.split()[1]) for line in running if line.startswith(name) and "jupyterhub-singleuser" in line)
+            assert server in limits.members(name)
+            assert Path(f"/sys/fs/cgroup/cpu/vdm-hub/{name}/cpu.cfs_quota_us").read_text().strip() == "100000"  # 1 CPU
+    assert re.search(rf"User {hub.students[0]} took [\d.]+ seconds to start", log) or f"{hub.students[0]}" in log  # who started what
+
+
+def test_a_wrong_password_a_stranger_and_a_short_first_password_are_refused(hub):
+    logged_in(hub, hub.students[0])  # the password is set now
+    wrong = HubUser(hub.url, hub.students[0], "not-the-password")
+    assert wrong.log_in().status_code == 403 and not wrong.logged_in()
+    stranger = HubUser(hub.url, "mallory", "mallory-password")
+    assert stranger.log_in().status_code == 403 and not stranger.logged_in()
+    short = HubUser(hub.url, hub.teacher, "short")  # below VDM_HUB_MIN_PASSWORD (8) on first use
+    reply = short.log_in()
+    assert reply.status_code == 403 and "Password too short" in reply.text and not short.logged_in()
+
+
+def test_a_student_cannot_open_another_students_server_or_api(hub):
+    a, b = logged_in(hub, hub.students[0]), logged_in(hub, hub.students[1])
+    assert a.get(f"/user/{b.name}/api/status").status_code == 403
+    assert a.get(f"/user/{b.name}/voila/render/dashboard.ipynb").status_code == 403
+    assert a.hub_api("GET", f"/users/{b.name}").status_code == 404
+    assert a.hub_api("DELETE", f"/users/{b.name}/server").status_code == 404
+    assert b.server_api("GET", "/api/status").status_code == 200  # B's server is untouched
+    assert a.server_api("GET", f"/api/contents/../{b.name}").status_code in (400, 403, 404)
+
+
+def _answered(notebook: dict, values: dict) -> dict:
+    for cell in notebook["cells"]:
+        source = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
+        match = re.match(r"answer_(q\d+) = None", source)
+        if match:
+            cell["source"] = f"answer_{match.group(1)} = {values[match.group(1)]!r}"
+    return notebook
+
+
+def test_a_lab_released_fetched_submitted_collected_and_autograded_through_the_hub(hub):
+    from test_grading import FULL_MARKS, NOTEBOOKS, answers
+
+    teacher = logged_in(hub, hub.teacher)
+    student = logged_in(hub, hub.students[2])
+    for action in ("assign", "release"):  # nbgrader's formgrader, in the teacher's own server
+        reply = teacher.server_api("POST", f"/formgrader/api/assignment/lab1/{action}").json()
+        assert reply["success"], (reply.get("log") or "")[-3000:]
+    listed = student.server_api("GET", "/assignments?course_id=vdm-ride").json()
+    assert [a["assignment_id"] for a in listed["value"] if a["status"] == "released"] == ["lab1"]
+    fetched = student.server_api("POST", "/assignments/fetch", data={"assignment_id": "lab1", "course_id": "vdm-ride"}).json()
+    assert fetched["success"]
+    path = f"/api/contents/lab1/{NOTEBOOKS['lab1']}"
+    notebook = student.server_api("GET", path).json()["content"]
+    assert "BEGIN HIDDEN TESTS" not in str(notebook)  # the student's copy holds no hidden test
+    saved = student.server_api("PUT", path, json={"type": "notebook", "format": "json", "content": _answered(notebook, answers("lab1", student.name))})
+    assert saved.status_code == 200
+    submitted = student.server_api("POST", "/assignments/submit", data={"assignment_id": "lab1", "course_id": "vdm-ride"}).json()
+    assert submitted["success"], submitted
+    collected = teacher.server_api("POST", "/formgrader/api/assignment/lab1/collect").json()
+    assert collected["success"], collected.get("error", "")[-2000:]
+    graded = teacher.server_api("POST", f"/formgrader/api/submission/lab1/{student.name}/autograde").json()
+    assert graded["success"], graded.get("log", "")[-3000:]
+    submissions = teacher.server_api("GET", "/formgrader/api/submissions/lab1").json()
+    mine = next(s for s in submissions if s["student"] == student.name)  # nbgrader's record: the student's own account
+    assert mine["autograded"] and mine["score"] == FULL_MARKS["lab1"] == mine["max_score"]
+    other = logged_in(hub, hub.students[0])  # another student's formgrader API is not theirs to call
+    assert other.server_api("POST", "/formgrader/api/assignment/lab1/collect").status_code in (403, 404) or not other.server_api(
+        "POST", "/formgrader/api/assignment/lab1/collect").json().get("success")
+
+
+def test_a_value_change_is_answered_in_chromium_through_the_hub(hub, browser):
+    name = hub.students[1]
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    try:
+        page.goto(f"{hub.url}/hub/login", timeout=120_000)
+        page.fill("input[name=username]", name)
+        page.fill("input[name=password]", f"{name}-pass-{name[-1]}")
+        page.click("input[type=submit], button[type=submit]")
+        page.wait_for_selector(".vdm-table-ii", timeout=300_000)
+        assert f"/user/{name}/voila/render/dashboard.ipynb" in page.url
+        before = page.inner_text(".vdm-table-ii")
+        box = page.locator(".vdm-number:has(span:text-is('m_v body (sprung) mass')) .widget-text input").first
+        box.fill("1600")
+        box.press("Enter")
+        page.wait_for_function("(before) => document.querySelector('.vdm-table-ii').innerText !== before", arg=before, timeout=60_000)
+        assert page.inner_text(".vdm-table-ii") != before
+    finally:
+        page.close()
+
+
+def test_an_idle_server_is_culled_and_stopping_the_hub_stops_every_server(passable, proxy_path, tmp_path):
+    hub = Hub(tmp_path / "hub.log", idle_timeout=30, cull_every=5, students=2, proxy=proxy_path).start()
+    try:
+        idle = logged_in(hub, hub.students[0])
+        deadline = time.monotonic() + 150
+        while time.monotonic() < deadline and idle.hub_api("GET", "/user").json().get("servers"):
+            time.sleep(2)
+        assert not idle.hub_api("GET", "/user").json().get("servers"), "the idle server was not culled within 150 s"
+        assert f"Culling server {idle.name}" in hub.log.read_text()
+        assert not any("jupyterhub-singleuser" in line for line in processes_of({idle.name}))
+        busy = logged_in(hub, hub.students[1])  # a server just started (stopped with the hub before it is idle for 30 s)
+        assert busy.server_api("GET", "/api/status").status_code == 200
+        assert any("jupyterhub-singleuser" in line for line in processes_of({busy.name}))
+        took = hub.stop()
+        assert hub.process.returncode == 0 and took < 60
+        time.sleep(1)
+        assert processes_of(set(hub.students)) == []  # no server, no kernel left
+        with pytest.raises(OSError):
+            import socket
+
+            socket.create_connection(("127.0.0.1", hub.port), timeout=2).close()
+    finally:
+        hub.cleanup()
+
+
+def test_vdm_hub_refuses_a_bad_setup_with_a_clear_message(tmp_path, passable):
+    reachable = Path(tempfile.mkdtemp(prefix="vdm-hub-setup-"))
+    os.chmod(reachable, 0o755)
+
+    def run(env, *args):
+        done = subprocess.run([sys.executable, "-m", "vdm", "hub", *args], capture_output=True, text=True, timeout=60,
+                              env={**os.environ, "VDM_HUB_STATE": str(reachable / "state"), "VDM_HUB_HOMES": str(reachable / "homes"), **env})
+        return done.returncode, done.stderr
+
+    code, said = run({"VDM_HUB_CLASS_LIST": str(tmp_path / "class.txt"), "VDM_HUB_STATE": str(tmp_path / "private")})
+    assert code == 2 and "cannot reach" not in said  # (no class list file yet: that is said first)
+    assert "cannot read the class list" in said
+
+    code, said = run({})
+    assert code == 2 and "set VDM_HUB_CLASS_LIST" in said
+    (tmp_path / "class.txt").write_text("ada\nBad Name\n")
+    code, said = run({"VDM_HUB_CLASS_LIST": str(tmp_path / "class.txt")})
+    assert code == 2 and "'Bad Name' cannot be an account name" in said
+    (tmp_path / "class.txt").write_text("ada\n")
+    code, said = run({"VDM_HUB_CLASS_LIST": str(tmp_path / "class.txt"), "VDM_HUB_IDLE_TIMEOUT": "soon"})
+    assert code == 2 and "VDM_HUB_IDLE_TIMEOUT must be a whole number > 0, got 'soon'" in said
+    with __import__("socket").socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        code, said = run({"VDM_HUB_CLASS_LIST": str(tmp_path / "class.txt")}, "--port", str(taken.getsockname()[1]))
+    assert code == 2 and "already in use" in said
+    code, said = run({"VDM_HUB_CLASS_LIST": str(tmp_path / "class.txt"), "VDM_HUB_STATE": str(tmp_path / "private")})
+    assert code == 2 and f"{tmp_path.parents[1]}" in said and "cannot be passed through by other accounts" in said  # pytest's folder is private
+    shutil.rmtree(reachable, ignore_errors=True)
+    from vdm.hub import HubError, proxy
+
+    empty = tmp_path / "no-npm"
+    empty.mkdir()
+    old = os.environ["PATH"]
+    os.environ["PATH"] = str(empty)
+    try:
+        with pytest.raises(HubError, match="npm is not installed"):
+            proxy(tmp_path / "fresh-state")
+    finally:
+        os.environ["PATH"] = old

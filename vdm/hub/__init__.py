@@ -1,0 +1,180 @@
+"""``python -m vdm hub``: JupyterHub on this machine with the project's configuration.
+
+Each student logs in (the class list, a password chosen on first use) and gets a
+single-user Jupyter server of their own, opened on the dashboard through Voila's
+server extension (``/voila/render/dashboard.ipynb``), with JupyterLab and the labs one
+click away and nbgrader's exchange between teacher and students; idle servers are
+culled. Nothing here schedules or proxies: JupyterHub, configurable-http-proxy and
+jupyterhub-idle-culler do. The configuration is ``deploy/jupyterhub/jupyterhub_config.py``,
+read from environment variables (:data:`SETTINGS`), which this command sets from its
+options and checks before the hub starts.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+#: The project's hub configuration (a source checkout; pass --config otherwise).
+CONFIG = Path(__file__).resolve().parent.parent.parent / "deploy" / "jupyterhub" / "jupyterhub_config.py"
+
+#: configurable-http-proxy's npm package and the major version the hub is tested with.
+PROXY_PACKAGE = "configurable-http-proxy@4"
+
+#: The environment variables the configuration reads, with their defaults and meaning.
+SETTINGS = {
+    "VDM_HUB_STATE": ("~/.local/share/vdm-hub (/srv/vdm-hub as root)", "hub database, cookie secret, passwords, the nbgrader exchange, the proxy"),
+    "VDM_HUB_CLASS_LIST": ("(required)", "file with one user name per line (# comments): who may log in"),
+    "VDM_HUB_TEACHER": ("teacher", "the admin user: the course folder and nbgrader's formgrader"),
+    "VDM_HUB_IP": ("127.0.0.1", "address the hub listens on (0.0.0.0 behind a TLS proxy for a department)"),
+    "VDM_HUB_PORT": ("8000", "port of the hub's public URL"),
+    "VDM_HUB_IDLE_TIMEOUT": ("1200", "seconds without activity before a user's server is culled"),
+    "VDM_HUB_CULL_EVERY": ("60", "seconds between the culler's checks"),
+    "VDM_HUB_MEM_LIMIT": ("1G", "memory per user's server and its kernels (enforced by a cgroup where possible)"),
+    "VDM_HUB_CPU_LIMIT": ("1", "CPUs per user's server (a CFS quota where possible)"),
+    "VDM_HUB_HOMES": ("/home", "where accounts created on first use get their home"),
+    "VDM_HUB_MIN_PASSWORD": ("8", "shortest password a student may choose"),
+    "VDM_HUB_PROXY": ("found on PATH, else installed with npm into the state folder", "configurable-http-proxy to run"),
+}
+
+USER_NAME = re.compile(r"^[a-z_][a-z0-9_-]{0,31}$")
+
+
+class HubError(Exception):
+    """A hub that cannot start, with what to do about it."""
+
+
+def default_state() -> Path:
+    return Path("/srv/vdm-hub") if os.geteuid() == 0 else Path("~/.local/share/vdm-hub").expanduser()
+
+
+def read_class_list(path: Path) -> list[str]:
+    """The user names of a class list file (one per line, blank lines and # comments ignored), checked."""
+    try:
+        text = path.read_text()
+    except OSError as error:
+        raise HubError(f"cannot read the class list {path}: {error.strerror}") from None
+    names = [line.split("#", 1)[0].strip() for line in text.splitlines()]
+    names = [n for n in names if n]
+    bad = [n for n in names if not USER_NAME.match(n)]
+    if bad:
+        raise HubError(f"class list {path}: {', '.join(map(repr, bad))} cannot be an account name (lower-case letters, digits, _ and -, at most 32, not starting with a digit)")
+    if not names:
+        raise HubError(f"class list {path} names nobody")
+    return names
+
+
+def proxy(state: Path) -> Path:
+    """configurable-http-proxy: on the PATH, or installed from the npm registry into ``state`` (once)."""
+    found = shutil.which("configurable-http-proxy")
+    if found:
+        return Path(found)
+    local = state / "node_modules" / ".bin" / "configurable-http-proxy"
+    if local.exists():
+        return local
+    npm = shutil.which("npm")
+    if npm is None:
+        raise HubError("JupyterHub's proxy, configurable-http-proxy, is missing and npm is not installed to fetch it: "
+                       "install Node.js and npm (Debian: apt-get install nodejs npm), then run this again")
+    print(f"vdm hub: installing {PROXY_PACKAGE} from the npm registry into {state} (once)", file=sys.stderr)
+    done = subprocess.run([npm, "install", "--prefix", str(state), "--no-audit", "--no-fund", PROXY_PACKAGE], capture_output=True, text=True)
+    if done.returncode != 0 or not local.exists():
+        raise HubError(f"npm could not install {PROXY_PACKAGE}: {done.stderr.strip()[-400:]}")
+    return local
+
+
+def blocked_directories(paths) -> list[Path]:
+    """The directories on the way to ``paths`` that other accounts cannot pass through (no o+x), in order."""
+    blocked = []
+    for path in paths:
+        for directory in reversed(Path(os.path.realpath(path)).parents):
+            try:
+                passable = os.stat(directory).st_mode & 0o001
+            except OSError:
+                continue
+            if not passable and directory not in blocked:
+                blocked.append(directory)
+    return blocked
+
+
+def reachable_environment(*folders) -> None:
+    """Refuse to start if the students' accounts could not run this Python and vdm, or reach ``folders``
+    (their homes, the exchange): each student's server runs as the student."""
+    import sysconfig
+
+    import vdm
+
+    needed = [sys.executable, sysconfig.get_paths()["stdlib"], sysconfig.get_paths()["purelib"], vdm.__file__, CONFIG, *folders]
+    blocked = blocked_directories(needed)
+    if blocked:
+        commands = "; ".join(f"chmod o+x {d}" for d in blocked)
+        raise HubError(f"each student's server runs as the student, who cannot reach this Python and vdm: {', '.join(map(str, blocked))} "
+                       f"cannot be passed through by other accounts. Install vdm where every account can read it (e.g. /opt/vdm), "
+                       f"or let accounts pass through (traverse, not list): {commands}")
+
+
+def prepare(port: int | None, config: Path | None, environ=os.environ) -> tuple[list[str], dict]:
+    """The hub's command and environment, everything checked (raises :class:`HubError`)."""
+    try:
+        import jupyterhub  # noqa: F401
+        import jupyterhub_idle_culler  # noqa: F401
+        import firstuseauthenticator  # noqa: F401
+    except ImportError as error:
+        raise HubError(f"the hub extras are not installed ({error.name} is missing): pip install 'vdm[hub]' (or make hub)") from None
+    config = Path(config) if config else CONFIG
+    if not config.exists():
+        raise HubError(f"no hub configuration at {config}: pass --config FILE")
+    env = dict(environ)
+    state = Path(env.get("VDM_HUB_STATE") or default_state()).expanduser().resolve()
+    state.mkdir(parents=True, exist_ok=True)
+    env["VDM_HUB_STATE"] = str(state)
+    if "VDM_HUB_CLASS_LIST" not in env:
+        raise HubError("set VDM_HUB_CLASS_LIST to a file with one user name per line (the class; the teacher is added)")
+    read_class_list(Path(env["VDM_HUB_CLASS_LIST"]))
+    teacher = env.setdefault("VDM_HUB_TEACHER", "teacher")
+    if not USER_NAME.match(teacher):
+        raise HubError(f"VDM_HUB_TEACHER={teacher!r} cannot be an account name")
+    if port is not None:
+        env["VDM_HUB_PORT"] = str(port)
+    for name in ("VDM_HUB_PORT", "VDM_HUB_IDLE_TIMEOUT", "VDM_HUB_CULL_EVERY", "VDM_HUB_MIN_PASSWORD"):
+        if name in env and not (env[name].isdigit() and int(env[name]) > 0):
+            raise HubError(f"{name} must be a whole number > 0, got {env[name]!r}")
+    if os.geteuid() == 0:
+        homes = Path(env.get("VDM_HUB_HOMES", "/home"))
+        homes.mkdir(parents=True, exist_ok=True)
+        reachable_environment(state, homes)
+    from ..server.options import OptionError, check_port_free
+
+    try:
+        check_port_free(env.get("VDM_HUB_IP", "127.0.0.1"), int(env.get("VDM_HUB_PORT", "8000")))
+    except OptionError as error:
+        raise HubError(str(error)) from None
+    for name in ("VDM_HUB_API_PORT", "VDM_HUB_PROXY_API_PORT"):  # the hub's and the proxy's own APIs, on localhost
+        env.setdefault(name, str(_free_port()))
+    given = env.get("VDM_HUB_PROXY")
+    if given and not Path(given).exists():
+        raise HubError(f"VDM_HUB_PROXY={given!r}: no such file (configurable-http-proxy)")
+    env["VDM_HUB_PROXY"] = given or str(proxy(state))
+    return [sys.executable, "-m", "jupyterhub", "-f", str(config)], env
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+def run(port: int | None = None, config: Path | None = None) -> int:
+    """Start the hub in this process (exec): SIGTERM or Ctrl-C stop it, every user's server and the proxy."""
+    command, env = prepare(port, config)
+    print(f"vdm hub: JupyterHub at http://{env.get('VDM_HUB_IP', '127.0.0.1')}:{env.get('VDM_HUB_PORT', '8000')}/ "
+          f"(health: /hub/health), state in {env['VDM_HUB_STATE']}, class list {env['VDM_HUB_CLASS_LIST']}, teacher {env['VDM_HUB_TEACHER']}",
+          file=sys.stderr, flush=True)
+    os.execve(command[0], command, env)
+    return 0  # pragma: no cover - execve does not return

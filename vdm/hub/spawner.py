@@ -1,0 +1,116 @@
+"""The single-user server of each student: JupyterHub's LocalProcessSpawner, with vdm's set-up.
+
+One OS account per hub user (created on first spawn when the hub runs as root), so a
+student's files, processes and nbgrader identity are their own: nbgrader's exchange
+records who submitted by the OS account name. Before each start the spawner puts the
+dashboard notebook in the user's home and writes the user's nbgrader configuration
+(the course id and the exchange; for the teacher, the course folder too), and it
+places the server in a memory and CPU cgroup of its own where this machine lets it.
+"""
+
+from __future__ import annotations
+
+import os
+import pwd
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from jupyterhub.spawner import LocalProcessSpawner
+from traitlets import Bool, Unicode
+
+from .limits import CgroupLimits
+
+#: The dashboard notebook each user's server renders at /voila/render/dashboard.ipynb.
+DASHBOARD = Path(__file__).resolve().parent.parent / "app" / "dashboard.ipynb"
+
+#: The nbgrader course id of the hub's labs.
+COURSE_ID = "vdm-ride"
+
+
+def runtime_dir(user: str) -> Path:
+    """The user's Jupyter runtime folder: short, because a kernel's IPC socket path must fit in 107 bytes
+    (``<runtime>/kernel-<uuid>-ipc-N``; under a long home it did not)."""
+    return Path("/tmp") / f"vdm-runtime-{user}"
+
+
+class VdmSpawner(LocalProcessSpawner):
+    """LocalProcessSpawner + OS account on first use + the user's files + cgroup limits."""
+
+    homes = Unicode("/home", config=True, help="Folder holding each user's home (created accounts only).")
+    create_accounts = Bool(True, config=True, help="Create a missing OS account (needs root); else refuse to start its server.")
+    exchange = Unicode(config=True, help="nbgrader's exchange folder, shared by every user.")
+    course = Unicode(config=True, help="The instructor's nbgrader course folder copied to the teacher's home (course/).")
+    teacher = Unicode("teacher", config=True, help="The hub user who is the teacher: gets the course and the formgrader.")
+    limits = None
+
+    def _account(self):
+        name = self.user.name
+        try:
+            return pwd.getpwnam(name)
+        except KeyError:
+            pass
+        if not self.create_accounts or os.geteuid() != 0:
+            raise RuntimeError(f"no OS account {name!r}: create it, or run the hub as root with accounts created on first use")
+        home = os.path.join(self.homes, name)
+        subprocess.run(["useradd", "--create-home", "--home-dir", home, "--shell", "/bin/bash", "--comment", "vdm hub user", name],
+                       check=True, capture_output=True)
+        self.log.info("created OS account %s (home %s)", name, home)
+        return pwd.getpwnam(name)
+
+    def _write_files(self, account) -> None:
+        """The dashboard notebook and the user's nbgrader configuration, owned by the user."""
+        home = Path(account.pw_dir)
+        config = home / ".jupyter"
+        config.mkdir(parents=True, exist_ok=True)
+        lines = ["c = get_config()  # noqa: F821 - written by the vdm hub at each server start",
+                 f"c.CourseDirectory.course_id = {COURSE_ID!r}", f"c.Exchange.root = {self.exchange!r}"]
+        written = [config, home / "dashboard.ipynb", config / "nbgrader_config.py"]
+        shutil.copyfile(DASHBOARD, home / "dashboard.ipynb")
+        if self.user.name == self.teacher and self.course:
+            course = home / "course"
+            if not course.exists():
+                shutil.copytree(self.course, course, ignore=shutil.ignore_patterns("release", "submitted", "autograded", "feedback", "gradebook.db", ".ipynb_checkpoints"))
+                written += [course, *course.rglob("*")]
+            lines = [f"load_subconfig({str(course / 'nbgrader_config.py')!r})", *lines, f"c.CourseDirectory.root = {str(course)!r}"]
+        (config / "nbgrader_config.py").write_text("\n".join(lines) + "\n")
+        for path in written:
+            os.chown(path, account.pw_uid, account.pw_gid)
+        runtime = runtime_dir(self.user.name)
+        if runtime.is_symlink() or (runtime.exists() and runtime.stat().st_uid != account.pw_uid):
+            shutil.rmtree(runtime) if not runtime.is_symlink() else runtime.unlink()  # never another account's folder
+        runtime.mkdir(mode=0o700, exist_ok=True)
+        os.chown(runtime, account.pw_uid, account.pw_gid)
+
+    async def start(self):
+        account = self._account()
+        self._write_files(account)
+        if self.limits is not None:
+            self.limits.prepare(self.user.name, self.mem_limit, self.cpu_limit)
+            self.log.info("server of %s limited to %s of memory and %s CPUs (cgroup)", self.user.name, self.mem_limit, self.cpu_limit)
+        else:
+            self.log.warning("server of %s not limited: no writable memory and cpu cgroup here (mem_limit and cpu_limit are set in its environment only)", self.user.name)
+        return await super().start()
+
+    def make_preexec_fn(self, name):
+        become = super().make_preexec_fn(name)
+        limits = self.limits
+
+        def preexec():
+            if limits is not None:
+                limits.enter(name)  # still root here: join the user's cgroup, then become the user
+            become()
+
+        return preexec
+
+    def user_env(self, env):
+        env = super().user_env(env)
+        env["JUPYTER_RUNTIME_DIR"] = str(runtime_dir(self.user.name))
+        # the environment's own commands first: nbgrader runs alembic and jupyter as commands
+        env["PATH"] = os.pathsep.join(filter(None, [str(Path(sys.executable).parent), env.get("PATH", os.defpath)]))
+        env["JUPYTER_PATH"] = os.pathsep.join(filter(None, [str(Path(__file__).resolve().parent.parent / "app" / "share"), os.environ.get("JUPYTER_PATH")]))
+        return env
+
+
+__all__ = ["VdmSpawner", "CgroupLimits", "DASHBOARD", "COURSE_ID"]
