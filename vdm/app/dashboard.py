@@ -44,6 +44,19 @@ STYLE = """
 """
 
 
+def hub_links(environ=None) -> str:
+    """On a JupyterHub (``vdm hub``): links to the user's JupyterLab (labs, nbgrader's Assignments tab); else ""."""
+    import html
+    import os
+
+    prefix = (environ if environ is not None else os.environ).get("JUPYTERHUB_SERVICE_PREFIX")
+    if not prefix:
+        return ""
+    lab = html.escape(prefix.rstrip("/") + "/lab")
+    return (f" <small>· <a href='{lab}' target='_blank' rel='noopener'>Labs in JupyterLab</a> "
+            "(Assignments tab: fetch, submit) · your work is kept in your own server</small>")
+
+
 class Dashboard:
     """Build with ``Dashboard()``, show with ``display(dashboard.widget)`` or ``dashboard.show()``.
 
@@ -82,7 +95,7 @@ class Dashboard:
         self.redo.on_click(lambda _: guarded(self._say)(self.session.redo)())
         self.session.on_change(self._history_changed)
         header = w.HTML(STYLE + "<div class='vdm-title'>vdm — vertical dynamics of a two-axle vehicle</div>"
-                        "<small>4-DOF pitch-plane model of the VDM paper: body bounce and pitch, front and rear wheel hop.</small>")
+                        "<small>4-DOF pitch-plane model of the VDM paper: body bounce and pitch, front and rear wheel hop.</small>" + hub_links())
         toolbar = w.HBox([self.undo, self.redo, self.pin, self.unpin, self.baseline_note], layout=w.Layout(align_items="center", flex_flow="row wrap"))
         self.glossary = w.Accordion(children=[w.HTML(glossary_html())], titles=("Notation and glossary",), selected_index=None)
         self.hide_controls = w.ToggleButton(value=False, description="Hide controls", tooltip="give the figure the whole width (the controls come back with a second click)", layout=w.Layout(width="auto"))
