@@ -1,6 +1,7 @@
 # Two commands set up and run everything on a fresh machine (see README.md):
 #   make dashboard   serve the app at http://localhost:8866
 #   make test        run the whole test suite (installs Debian's chromium if missing)
+#   make hub         JupyterHub for a department (VDM_HUB_CLASS_LIST=class.txt make hub)
 # Both create and fill .venv on first use.
 
 PYTHON ?= python3
@@ -8,7 +9,7 @@ VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: dashboard test report chromium clean
+.PHONY: dashboard test report hub chromium clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -21,6 +22,10 @@ dashboard: $(STAMP)
 
 report: $(STAMP)
 	$(PY) -m vdm report
+
+# JupyterHub for a department (README, "Serving a department"): set VDM_HUB_CLASS_LIST first
+hub: $(STAMP)
+	$(PY) -m vdm hub
 
 chromium:
 	@command -v chromium >/dev/null 2>&1 || (apt-get update && apt-get install -y chromium)

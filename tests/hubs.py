@@ -36,7 +36,7 @@ class Hub:
         tag = secrets.token_hex(2)
         # not under pytest's own temporary folder (mode 700): the students' accounts must reach their homes and the exchange
         folder = Path(tempfile.mkdtemp(prefix=f"vdm-hub-test-{tag}-"))
-        self.students = [f"vdmt{tag}{chr(97 + k)}" for k in range(students)]
+        self.students = [f"vdmt{tag}s{k:02d}" for k in range(students)]
         self.teacher = f"vdmt{tag}t"
         self.folder, self.port = folder, free_port()
         (folder / "class.txt").write_text("# the test's class\n" + "\n".join(self.students) + "\n")

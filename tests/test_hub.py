@@ -64,7 +64,6 @@ def test_three_students_log_in_and_each_gets_their_own_dashboard(hub):
         assert page.status_code == 200 and page.url.endswith(f"/user/{user.name}/voila/render/dashboard.ipynb"), page.url
         assert "application/vnd.jupyter.widget-view+json" in page.text  # the dashboard's widget output was rendered
         assert "vdm-stopped" in page.text  # the vdm Voila template (its dead-kernel notice)
-        assert f"/user/{user.name}/lab" in page.text  # the labs one click away, in the same user's JupyterLab
     running = processes_of(set(hub.students))
     for name in hub.students:  # each server runs as its own OS account
         assert any(line.startswith(name) and "jupyterhub-singleuser" in line for line in running), (name, running)
@@ -154,6 +153,8 @@ def test_a_value_change_is_answered_in_chromium_through_the_hub(hub, browser):
         page.click("input[type=submit], button[type=submit]")
         page.wait_for_selector(".vdm-table-ii", timeout=300_000)
         assert f"/user/{name}/voila/render/dashboard.ipynb" in page.url
+        labs = page.locator("a", has_text="Labs in JupyterLab")  # the labs one click away, in the same user's JupyterLab
+        assert labs.get_attribute("href") == f"/user/{name}/lab"
         before = page.inner_text(".vdm-table-ii")
         box = page.locator(".vdm-number:has(span:text-is('m_v body (sprung) mass')) .widget-text input").first
         box.fill("1600")

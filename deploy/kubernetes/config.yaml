@@ -37,7 +37,7 @@ singleuser:
     tag: "set-by-the-build"
   defaultUrl: /voila/render/dashboard.ipynb      # each student lands on the dashboard; JupyterLab is at /lab
   memory:
-    guarantee: 512M                # measured: a server with the dashboard open (README, "Serving a department")
+    guarantee: 400M                # measured: 304 MB RSS for a server with the dashboard open (README, "Serving a department")
     limit: 1G                      # a second kernel (a lab) fits; VDM_HUB_MEM_LIMIT's default on one machine
   cpu:
     guarantee: 0.1
