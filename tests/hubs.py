@@ -88,6 +88,7 @@ class Hub:
                 with contextlib.suppress(ProcessLookupError):
                     os.kill(int(line.split()[1]), signal.SIGKILL)
             subprocess.run(["userdel", "--remove", name], capture_output=True)
+            shutil.rmtree(f"/tmp/vdm-runtime-{name}", ignore_errors=True)
             for hierarchy in ("memory", "cpu"):
                 with contextlib.suppress(OSError):
                     os.rmdir(f"/sys/fs/cgroup/{hierarchy}/vdm-hub/{name}")

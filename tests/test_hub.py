@@ -175,6 +175,9 @@ def test_an_idle_server_is_culled_and_stopping_the_hub_stops_every_server(passab
         assert not idle.hub_api("GET", "/user").json().get("servers"), "the idle server was not culled within 150 s"
         assert f"Culling server {idle.name}" in hub.log.read_text()
         assert not any("jupyterhub-singleuser" in line for line in processes_of({idle.name}))
+        from vdm.hub.spawner import runtime_dir
+
+        assert not runtime_dir(idle.name).exists()  # its connection files and sockets went with it
         busy = logged_in(hub, hub.students[1])  # a server just started (stopped with the hub before it is idle for 30 s)
         assert busy.server_api("GET", "/api/status").status_code == 200
         assert any("jupyterhub-singleuser" in line for line in processes_of({busy.name}))

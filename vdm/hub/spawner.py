@@ -93,6 +93,10 @@ class VdmSpawner(LocalProcessSpawner):
             self.log.warning("server of %s not limited: no writable memory and cpu cgroup here (mem_limit and cpu_limit are set in its environment only)", self.user.name)
         return await super().start()
 
+    async def stop(self, now=False):
+        await super().stop(now=now)
+        shutil.rmtree(runtime_dir(self.user.name), ignore_errors=True)  # the stopped server's connection files and sockets
+
     def make_preexec_fn(self, name):
         become = super().make_preexec_fn(name)
         limits = self.limits
