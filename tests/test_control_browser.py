@@ -8,10 +8,10 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import pytest
-
-from servers import voila
+import test_careless_hand
 from test_careless_hand import SETTLE_MS, choose, field, message_beside, open_tab, type_in, wait_for_text
+
+server, page = test_careless_hand.server, test_careless_hand.page  # its fixtures: one Voila server for the module, a fresh page per test
 
 SCREENSHOTS = Path(__file__).resolve().parent.parent / "docs" / "screenshots"
 
@@ -26,23 +26,6 @@ CONTROL_FIGURE = """() => {
         shapes: (gd.layout.shapes || []).map(s => ({type: s.type, y0: s.y0, yref: s.yref})),
     };
 }"""
-
-
-@pytest.fixture(scope="module")
-def server(tmp_path_factory):
-    with voila(log=tmp_path_factory.mktemp("voila") / "voila.log") as url:
-        yield url
-
-
-@pytest.fixture()
-def page(server, browser):
-    page = browser.new_page(viewport={"width": 1400, "height": 1000})
-    page.errors = []
-    page.on("pageerror", lambda error: page.errors.append(str(error)))
-    page.goto(server, wait_until="commit", timeout=180_000)
-    page.wait_for_selector(".vdm-table-ii", timeout=180_000)
-    yield page
-    page.close()
 
 
 def control_figure(page, changed_from=None):

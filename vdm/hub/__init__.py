@@ -110,6 +110,10 @@ def reachable_environment(*folders) -> None:
 
     needed = [sys.executable, sysconfig.get_paths()["stdlib"], sysconfig.get_paths()["purelib"], vdm.__file__, CONFIG, *folders]
     blocked = blocked_directories(needed)
+    unreadable = [Path(p) for p in (vdm.__file__, CONFIG, sys.executable) if not os.stat(os.path.realpath(p)).st_mode & 0o004]
+    if unreadable:
+        raise HubError(f"each student's server runs as the student, who cannot read {', '.join(map(str, unreadable))}: "
+                       "install vdm with files every account can read (umask 022)")
     if blocked:
         commands = "; ".join(f"chmod o+x {d}" for d in blocked)
         raise HubError(f"each student's server runs as the student, who cannot reach this Python and vdm: {', '.join(map(str, blocked))} "
