@@ -56,7 +56,7 @@ def test_a_student_compares_controllers_on_a_pothole_with_a_bump_stop_and_lift_o
     text = page.inner_text("body")
     assert "on Pothole" in text or "on pothole" in text.lower()
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-    page.screenshot(path=str(SCREENSHOTS / "control.png"), full_page=False)
+    page.screenshot(path=str(SCREENSHOTS / "control-pothole.png"), full_page=False)  # control.png is test_browser's, on the paper's track
 
     type_in(page, "c_sky skyhook", "500")
     changed = control_figure(page, changed_from=drawn)
