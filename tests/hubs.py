@@ -92,6 +92,9 @@ class Hub:
             for hierarchy in ("memory", "cpu"):
                 with contextlib.suppress(OSError):
                     os.rmdir(f"/sys/fs/cgroup/{hierarchy}/vdm-hub/{name}")
+        # a hub stopped before it finished starting leaves its proxy (a process group of its own): end it by its pid file
+        with contextlib.suppress(OSError, ValueError):
+            os.kill(int((self.folder / "state" / "proxy.pid").read_text()), signal.SIGTERM)
         shutil.rmtree(self.folder, ignore_errors=True)
 
 
