@@ -353,9 +353,7 @@ class _Regime:
         if cache or not self.modal:
             transition, g1, g2 = self._step(length)
             return transition @ x + g1 @ a + g2 @ (b - a)
-        mu, g1, g2 = foh_gains(self.eigenvalues, length)
-        z = mu * (self.inverse @ x) + (self.drive @ a) * g1 + (self.drive @ (b - a)) * g2
-        return (self.vectors @ z).real
+        return self.path(x, a, b, length)(1.0)
 
     def path(self, x: np.ndarray, a: np.ndarray, b: np.ndarray, length: float):
         """``state(fraction)``: :meth:`advance` over ``fraction`` of ``length``, the input on its way from ``a`` to ``b``.

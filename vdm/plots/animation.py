@@ -106,7 +106,7 @@ def _events(vehicle: Vehicle, response: TimeResponse, times: np.ndarray):
     """Per frame, which wheel is in the air and which suspension is on a stop (a car with lift-off or stops), else None.
 
     Returns ``(in_air, on_stop)``, boolean arrays (frames, 2) for the front and rear,
-    from the ride's sample nearest each frame time.
+    from the ride's first sample at or after each frame time.
     """
     axles = (vehicle.front, vehicle.rear)
     if not any(a.tire_lift_off or a.bump_stop or a.rebound_stop for a in axles):

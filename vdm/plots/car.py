@@ -36,8 +36,8 @@ class Pose:
     masses: tuple[list, list]
     wheels: tuple[list, list]
     cg: tuple[float, float]
-    wheel_bottoms: tuple[float, float] = (0.0, 0.0)  # lowest point of the front and rear tyre circles [m]
-    suspension_middles: tuple[float, float] = (0.0, 0.0)  # halfway between body point and wheel block, front and rear [m]
+    wheel_bottoms: tuple[float, float]  # lowest point of the front and rear tyre circles [m]
+    suspension_middles: tuple[float, float]  # halfway between body point and wheel block, front and rear [m]
 
 
 def _zigzag(x: float, z_low: float, z_high: float, turns: int = 5, width: float = 0.06):
@@ -99,20 +99,20 @@ def pose(vehicle: Vehicle, q=(0.0, 0.0, 0.0, 0.0), road=(0.0, 0.0), scale: float
     corners_z = [body_bottom(left), body_bottom(right), body_bottom(right) + BODY_HEIGHT, body_bottom(left) + BODY_HEIGHT, body_bottom(left)]
     road_front, road_rear = (scale * float(r) for r in road)
 
-    links, blocks, middles = [], [], []
+    links, blocks, middles, bottoms = [], [], [], []
     for x, wheel_z, road_z, radius in ((front_x, wheel_front, road_front, vehicle.front.tire_radius), (rear_x, wheel_rear, road_rear, vehicle.rear.tire_radius)):
         top = body_bottom(x)  # y_rd is absolute: the road enters only the tyre spring
         block_top, block_bottom = wheel_z + MASS_HALF_HEIGHT, wheel_z - MASS_HALF_HEIGHT
         middles.append((top + block_top) / 2)
+        bottoms.append(wheel_z - radius)
         links.append(_zigzag(x - SPRING_OFFSET, block_top, top))
         links.append(_damper(x + SPRING_OFFSET, block_top, top))
-        tyre_foot = max(road_z, wheel_z - radius)  # on the road; at the tyre's lowest point once the drawn wheel is above the road
+        tyre_foot = max(road_z, bottoms[-1])  # on the road; at the tyre's lowest point once the drawn wheel is above the road
         links.append(_zigzag(x, tyre_foot, block_bottom, turns=3, width=0.04))  # tyre spring k_d / k_t
         blocks.append(_rectangle(x, wheel_z, MASS_HALF_WIDTH, MASS_HALF_HEIGHT))
     wheels = _join([_circle(front_x, wheel_front, vehicle.front.tire_radius), _circle(rear_x, wheel_rear, vehicle.rear.tire_radius)])
-    bottoms = (wheel_front - vehicle.front.tire_radius, wheel_rear - vehicle.rear.tire_radius)
     return Pose(body=(corners_x, corners_z), links=_join(links), masses=_join(blocks), wheels=wheels, cg=(0.0, body_bottom(0.0) + BODY_HEIGHT / 2),
-                wheel_bottoms=bottoms, suspension_middles=tuple(middles))
+                wheel_bottoms=tuple(bottoms), suspension_middles=tuple(middles))
 
 
 def free_top(vehicle: Vehicle) -> float:
