@@ -82,12 +82,13 @@ class ControlScreen(Screen):
         """(label, hashable description) of each car; the description is the session's cache key."""
         limit = self.max_force.si_value() if self.limited.value else math.inf
         semi = self.semi_active.value
+        c_max = self.c_max.si_value() if semi else math.inf  # the variable damper's range: no part of an active car (nor of its cache key)
         mode = f"semi-active, c ≤ {self.c_max.value:g} N s/m" if semi else "active"
         limit_words = f", |U| ≤ {limit:g} N" if math.isfinite(limit) else ""
         return [
             ("passive", ("passive",)),
-            (f"skyhook ({mode}{limit_words})", ("skyhook", self.sky.si_value(), semi, self.c_max.si_value(), limit)),
-            (f"groundhook ({mode}{limit_words})", ("groundhook", self.ground.si_value(), semi, self.c_max.si_value(), limit)),
+            (f"skyhook ({mode}{limit_words})", ("skyhook", self.sky.si_value(), semi, c_max, limit)),
+            (f"groundhook ({mode}{limit_words})", ("groundhook", self.ground.si_value(), semi, c_max, limit)),
             (f"LQR (comfort weight {self.comfort.value:g}{limit_words})", ("lqr", self.comfort.si_value(), limit)),
         ]
 
@@ -101,7 +102,7 @@ class ControlScreen(Screen):
             return active.lqr(vehicle, comfort=spec[1], max_force=spec[2])
         coefficient, semi, c_max, limit = spec[1:]
         make = active.skyhook if kind == "skyhook" else active.groundhook
-        return make(coefficient, semi_active=semi, c_max=c_max if semi else math.inf, max_force=limit)
+        return make(coefficient, semi_active=semi, c_max=c_max, max_force=limit)
 
     def rides(self):
         """(label, response) of the four cars, each computed once per change (cached by the session)."""
