@@ -10,7 +10,6 @@ import signal
 import stat
 import subprocess
 import sys
-import sysconfig
 import tempfile
 import time
 from pathlib import Path
@@ -102,10 +101,9 @@ class Hub:
 def passable_python():
     """Let other accounts pass through (traverse, not list) the directories on the way to this Python and vdm, as README says; restored after."""
     assert os.geteuid() == 0, "the hub creates OS accounts: run as root (CI does)"
-    import vdm
-    from vdm.hub import blocked_directories, reachable_environment
+    from vdm.hub import blocked_directories, needed_paths, reachable_environment
 
-    blocked = blocked_directories([sys.executable, sysconfig.get_paths()["stdlib"], sysconfig.get_paths()["purelib"], vdm.__file__, ROOT / "deploy"])
+    blocked = blocked_directories(needed_paths())
     modes = {d: os.stat(d).st_mode for d in blocked}
     try:
         for directory in blocked:

@@ -101,15 +101,21 @@ def blocked_directories(paths) -> list[Path]:
     return blocked
 
 
-def reachable_environment(*folders) -> None:
-    """Refuse to start if the students' accounts could not run this Python and vdm, or reach ``folders``
-    (their homes, the exchange): each student's server runs as the student."""
+def needed_paths() -> list:
+    """What every student's server must reach: this Python, its standard library and packages, vdm and the hub configuration."""
     import sysconfig
 
     import vdm
 
-    needed = [sys.executable, sysconfig.get_paths()["stdlib"], sysconfig.get_paths()["purelib"], vdm.__file__, CONFIG, *folders]
-    blocked = blocked_directories(needed)
+    return [sys.executable, sysconfig.get_paths()["stdlib"], sysconfig.get_paths()["purelib"], vdm.__file__, CONFIG]
+
+
+def reachable_environment(*folders) -> None:
+    """Refuse to start if the students' accounts could not run this Python and vdm, or reach ``folders``
+    (their homes, the exchange): each student's server runs as the student."""
+    import vdm
+
+    blocked = blocked_directories([*needed_paths(), *folders])
     unreadable = [Path(p) for p in (vdm.__file__, CONFIG, sys.executable) if not os.stat(os.path.realpath(p)).st_mode & 0o004]
     if unreadable:
         raise HubError(f"each student's server runs as the student, who cannot read {', '.join(map(str, unreadable))}: "
