@@ -322,8 +322,13 @@ LAYOUT = """() => {
     const svg = figure ? figure.querySelector('.main-svg') : null;
     const clipped = [...document.querySelectorAll('.lm-TabBar-tab')].filter(t => {
         const label = t.querySelector('.lm-TabBar-tabLabel'); return label && label.scrollWidth > label.clientWidth + 1; }).length;
+    // a number control whose unit is not on its field's line (wrapped below it)
+    const unitWrapped = [...document.querySelectorAll('.vdm-number')].filter(row => row.offsetParent !== null).filter(row => {
+        const field = row.querySelector('.vdm-number-field').getBoundingClientRect(), unit = row.querySelector('.vdm-number-unit').getBoundingClientRect();
+        return Math.abs(unit.top + unit.height / 2 - (field.top + field.height / 2)) > 6 || unit.left < field.right - 1; })
+        .map(row => row.querySelector('.vdm-number-label').textContent);
     return {overflow: document.documentElement.scrollWidth - window.innerWidth, top: box && box.top,
-            width: svg ? Number(svg.getAttribute('width')) : 0, column: figure ? figure.parentElement.getBoundingClientRect().width : 0, clipped};
+            width: svg ? Number(svg.getAttribute('width')) : 0, column: figure ? figure.parentElement.getBoundingClientRect().width : 0, clipped, unitWrapped};
 }"""
 
 SIZES = [(1366, 768), (1024, 700), (412, 900)]
@@ -345,7 +350,9 @@ def test_layout_at_three_sizes_no_overflow_and_the_figure_in_view(server, browse
             assert measured["overflow"] <= 0, (title, measured)  # nothing wider than the window
             assert measured["clipped"] == 0, (title, measured)  # every tab name readable
             assert measured["width"] <= measured["column"] + 1, (title, measured)  # the figure fits its column
-            if width >= 1366:  # beside its controls: the figure a control changes is in view (at 1024 some wrap below)
+            assert measured["unitWrapped"] == [], (title, measured)  # every unit on its value's line
+            beside = ("Vehicle", "Time response", "Frequency response", "Ride quality")  # at 1024 the Animation's and Modes' figures wrap below
+            if width >= 1366 or (width >= 1024 and title in beside):  # beside its controls: the figure a control changes is in view
                 assert measured["top"] < height - 250, (title, measured)
             if title in ("Vehicle", "Time response"):
                 SCREENSHOTS.mkdir(parents=True, exist_ok=True)

@@ -40,6 +40,12 @@ STYLE = """
 .vdm-dashboard .lm-TabBar-tab { flex: 0 0 auto !important; min-width: 0; max-width: none !important; }
 .vdm-dashboard .lm-TabBar-tabLabel { overflow: visible; }
 .vdm-number { flex-wrap: wrap; }
+/* a number control is label | slider | field | unit on one line: in the controls column beside the live figure
+   (420-560 px) the label and slider narrow so the unit stays beside its value; on a phone the label takes its own line */
+.vdm-dashboard.vdm-with-figure > .widget-tab .vdm-number-label { width: 125px !important; }
+.vdm-dashboard.vdm-with-figure > .widget-tab .vdm-number-slider { width: 90px !important; }
+.vdm-dashboard.vdm-with-figure > .widget-tab .vdm-number-field { width: 80px !important; }
+@media (max-width: 600px) { .vdm-dashboard .vdm-number-label, .vdm-dashboard.vdm-with-figure > .widget-tab .vdm-number-label { width: 100% !important; } }
 </style>
 """
 

@@ -41,7 +41,7 @@ class AnimationScreen(Screen):
         info = self.info = w.HTML()
         self.figure.layout = w.Layout(flex="1 1 480px", min_width="0")
         self.export = CsvExport("animation.csv", self._columns)
-        controls_column = w.VBox([*(c.box for c in controls), info, self.message, self.progress, self.export.box], layout=w.Layout(flex="0 1 470px", min_width="0"))
+        controls_column = w.VBox([*(c.box for c in controls), info, self.message, self.progress, self.export.box], layout=w.Layout(flex="0 1 500px", min_width="0"))
         return [w.HBox([controls_column, self.figure], layout=w.Layout(flex_flow="row wrap", align_items="flex-start"))]
 
     def _columns(self):
@@ -126,7 +126,7 @@ class ModesScreen(Screen):
         self.figure = w.Output()
         self.export = CsvExport("modes.csv", self._columns)
         self.figure.layout = w.Layout(flex="1 1 480px", min_width="0")
-        controls_column = w.VBox([w.HBox([self.choice]), self.scale.box, self.message], layout=w.Layout(flex="0 1 470px", min_width="0"))
+        controls_column = w.VBox([w.HBox([self.choice]), self.scale.box, self.message], layout=w.Layout(flex="0 1 500px", min_width="0"))
         return [w.HBox([controls_column, self.figure], layout=w.Layout(flex_flow="row wrap", align_items="flex-start")), self.table, self.export.box]
 
     def _columns(self):

@@ -138,7 +138,7 @@ class TrackScreen(Screen):
         self.spectrum = w.Output()
         self._kind_changed()
         self.export = CsvExport("road-profile.csv", self._columns)
-        controls_column = w.VBox([w.HBox([self.kind]), self.parameters, self.message], layout=w.Layout(flex="0 1 470px", min_width="0"))
+        controls_column = w.VBox([w.HBox([self.kind]), self.parameters, self.message], layout=w.Layout(flex="0 1 500px", min_width="0"))
         figures = w.VBox([self.summary, self.profile, self.export.box, self.spectrum], layout=w.Layout(flex="1 1 480px", min_width="0"))
         return [w.HBox([controls_column, figures], layout=w.Layout(flex_flow="row wrap", align_items="flex-start"))]
 

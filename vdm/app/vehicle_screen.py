@@ -140,7 +140,7 @@ class VehicleScreen(Screen):
 
         self.figure = w.Output(layout=w.Layout(width="100%"))
         self.table = w.HTML()
-        controls = w.VBox(sections, layout=w.Layout(width="640px"))
+        controls = w.VBox(sections, layout=w.Layout(width="500px", max_width="100%"))  # a number control's row (label, slider, field, unit) is 490 px: the schematic fits beside it from 1024 px
         results = w.VBox([self.figure, self.table], layout=w.Layout(flex="1", min_width="420px"))
         note = w.HTML(
             "<small>Per-wheel values, as a spec sheet gives them; the model lumps each axle's wheels. "

@@ -144,8 +144,10 @@ class NumberControl:
                                     layout=_fixed_layout(width="140px"), style=shared("SliderStyle", w.SliderStyle))
         self.text = w.Text(value=format_number(value), continuous_update=False, layout=_fixed_layout(width="95px"), style=shared("TextStyle", widget_string.TextStyle))
         self.label = w.HTML(f'<span title="{html.escape(tooltip)}">{label}</span>', layout=_fixed_layout(width=LABEL_WIDTH), style=html_style)
-        self.unit = w.HTML(unit, layout=_fixed_layout(width="90px"), style=html_style)
+        self.unit = w.HTML(unit, layout=_fixed_layout(width="64px"), style=html_style)
         self.error = w.HTML("", layout=_fixed_layout(width="auto"), style=html_style)
+        for part, name in ((self.label, "label"), (self.slider, "slider"), (self.text, "field"), (self.unit, "unit")):
+            part.add_class(f"vdm-number-{name}")  # the dashboard's style narrows them in a narrow column, keeping the unit beside its value
         parts = [self.label, self.slider, self.text, self.unit] + ([note] if note is not None else []) + [self.error]
         self.box = w.HBox(parts, layout=_fixed_layout(align_items="center"))
         self.box.add_class("vdm-number")
