@@ -327,7 +327,7 @@ LAYOUT = """() => {
         const field = row.querySelector('.vdm-number-field').getBoundingClientRect(), unit = row.querySelector('.vdm-number-unit').getBoundingClientRect();
         return Math.abs(unit.top + unit.height / 2 - (field.top + field.height / 2)) > 6 || unit.left < field.right - 1; })
         .map(row => row.querySelector('.vdm-number-label').textContent);
-    return {overflow: document.documentElement.scrollWidth - window.innerWidth, top: box && box.top,
+    return {overflow: document.documentElement.scrollWidth - window.innerWidth, top: box && box.top, height: box ? box.height : 0,
             width: svg ? Number(svg.getAttribute('width')) : 0, column: figure ? figure.parentElement.getBoundingClientRect().width : 0, clipped, unitWrapped};
 }"""
 
@@ -351,6 +351,7 @@ def test_layout_at_three_sizes_no_overflow_and_the_figure_in_view(server, browse
             assert measured["clipped"] == 0, (title, measured)  # every tab name readable
             assert measured["width"] <= measured["column"] + 1, (title, measured)  # the figure fits its column
             assert measured["unitWrapped"] == [], (title, measured)  # every unit on its value's line
+            assert measured["height"] > 200, (title, measured)  # the figure is drawn, not collapsed to nothing
             beside = ("Vehicle", "Time response", "Frequency response", "Ride quality")  # at 1024 the Animation's and Modes' figures wrap below
             if width >= 1366 or (width >= 1024 and title in beside):  # beside its controls: the figure a control changes is in view
                 assert measured["top"] < height - 250, (title, measured)

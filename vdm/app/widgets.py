@@ -326,7 +326,9 @@ class CsvExport:
 def figure_bundle(figure: go.Figure) -> dict:
     """A display_data output of a plain figure, rendered by plotly's mime renderer (offline)."""
     spec = json.loads(figure.to_json())
-    spec["config"] = FIGURE_CONFIG
+    # not "responsive": the mime renderer resizes the figure with its output itself, and a responsive figure fills
+    # its parent's height, which an output area does not have: after a resize the figure collapsed to 0 px high
+    spec["config"] = {**FIGURE_CONFIG, "responsive": False}
     return {"output_type": "display_data", "data": {"application/vnd.plotly.v1+json": spec, "text/plain": "<plotly figure>"}, "metadata": {}}
 
 
