@@ -332,6 +332,7 @@ LAYOUT = """() => {
 }"""
 
 SIZES = [(1366, 768), (1024, 700), (412, 900)]
+BESIDE_AT_1024 = ("Vehicle", "Time response", "Frequency response", "Ride quality")  # the Animation's and Modes' figures wrap below their controls
 
 
 @pytest.mark.parametrize("width, height", SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
@@ -352,8 +353,7 @@ def test_layout_at_three_sizes_no_overflow_and_the_figure_in_view(server, browse
             assert measured["width"] <= measured["column"] + 1, (title, measured)  # the figure fits its column
             assert measured["unitWrapped"] == [], (title, measured)  # every unit on its value's line
             assert measured["height"] > 200, (title, measured)  # the figure is drawn, not collapsed to nothing
-            beside = ("Vehicle", "Time response", "Frequency response", "Ride quality")  # at 1024 the Animation's and Modes' figures wrap below
-            if width >= 1366 or (width >= 1024 and title in beside):  # beside its controls: the figure a control changes is in view
+            if width >= 1366 or (width >= 1024 and title in BESIDE_AT_1024):  # beside its controls: the figure a control changes is in view
                 assert measured["top"] < height - 250, (title, measured)
             if title in ("Vehicle", "Time response"):
                 SCREENSHOTS.mkdir(parents=True, exist_ok=True)

@@ -18,7 +18,7 @@ from ..plots.animation import checked_frame_count, frame_columns, frame_count, f
 from ..validation import positive
 from .screen import Screen
 from .suspension import linear_model_note
-from .widgets import CsvExport, NumberControl, guarded, show_figure
+from .widgets import CONTROLS_COLUMN_WIDTH, CsvExport, NumberControl, guarded, show_figure
 
 
 class AnimationScreen(Screen):
@@ -41,7 +41,7 @@ class AnimationScreen(Screen):
         info = self.info = w.HTML()
         self.figure.layout = w.Layout(flex="1 1 480px", min_width="0")
         self.export = CsvExport("animation.csv", self._columns)
-        controls_column = w.VBox([*(c.box for c in controls), info, self.message, self.progress, self.export.box], layout=w.Layout(flex="0 1 500px", min_width="0"))
+        controls_column = w.VBox([*(c.box for c in controls), info, self.message, self.progress, self.export.box], layout=w.Layout(flex=f"0 1 {CONTROLS_COLUMN_WIDTH}", min_width="0"))
         return [w.HBox([controls_column, self.figure], layout=w.Layout(flex_flow="row wrap", align_items="flex-start"))]
 
     def _columns(self):
@@ -126,7 +126,7 @@ class ModesScreen(Screen):
         self.figure = w.Output()
         self.export = CsvExport("modes.csv", self._columns)
         self.figure.layout = w.Layout(flex="1 1 480px", min_width="0")
-        controls_column = w.VBox([w.HBox([self.choice]), self.scale.box, self.message], layout=w.Layout(flex="0 1 500px", min_width="0"))
+        controls_column = w.VBox([w.HBox([self.choice]), self.scale.box, self.message], layout=w.Layout(flex=f"0 1 {CONTROLS_COLUMN_WIDTH}", min_width="0"))
         return [w.HBox([controls_column, self.figure], layout=w.Layout(flex_flow="row wrap", align_items="flex-start")), self.table, self.export.box]
 
     def _columns(self):

@@ -12,7 +12,7 @@ from ..plots import profile, psd
 from ..plots.road import sample_profile
 from ..roads import Road, SpectralRoad
 from .screen import Screen
-from .widgets import CsvExport, NumberControl, on_upload, show_figure
+from .widgets import CONTROLS_COLUMN_WIDTH, CsvExport, NumberControl, on_upload, show_figure
 
 class RoadParameter(NamedTuple):
     """One road control: the ``vdm.roads`` argument, its label, display unit, factor to SI, default and slider range."""
@@ -138,7 +138,7 @@ class TrackScreen(Screen):
         self.spectrum = w.Output()
         self._kind_changed()
         self.export = CsvExport("road-profile.csv", self._columns)
-        controls_column = w.VBox([w.HBox([self.kind]), self.parameters, self.message], layout=w.Layout(flex="0 1 500px", min_width="0"))
+        controls_column = w.VBox([w.HBox([self.kind]), self.parameters, self.message], layout=w.Layout(flex=f"0 1 {CONTROLS_COLUMN_WIDTH}", min_width="0"))
         figures = w.VBox([self.summary, self.profile, self.export.box, self.spectrum], layout=w.Layout(flex="1 1 480px", min_width="0"))
         return [w.HBox([controls_column, figures], layout=w.Layout(flex_flow="row wrap", align_items="flex-start"))]
 

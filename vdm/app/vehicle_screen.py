@@ -18,7 +18,7 @@ from ..report import table_ii
 from ..statics import static_deflection
 from .screen import Screen
 from .suspension import SuspensionSection, axle_summary
-from .widgets import CsvExport, NumberControl, error_html, on_upload, percent_cell, show_figure
+from .widgets import CONTROLS_COLUMN_WIDTH, CsvExport, NumberControl, error_html, on_upload, percent_cell, show_figure
 
 class Field(NamedTuple):
     """One parameter control: the model's field, its label in the paper's notation, the display unit, slider range."""
@@ -140,7 +140,7 @@ class VehicleScreen(Screen):
 
         self.figure = w.Output(layout=w.Layout(width="100%"))
         self.table = w.HTML()
-        controls = w.VBox(sections, layout=w.Layout(width="500px", max_width="100%"))  # a number control's row (label, slider, field, unit) is 490 px: the schematic fits beside it from 1024 px
+        controls = w.VBox(sections, layout=w.Layout(width=CONTROLS_COLUMN_WIDTH, max_width="100%"))  # the schematic fits beside it from 1024 px
         results = w.VBox([self.figure, self.table], layout=w.Layout(flex="1", min_width="420px"))
         note = w.HTML(
             "<small>Per-wheel values, as a spec sheet gives them; the model lumps each axle's wheels. "

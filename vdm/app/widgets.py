@@ -20,6 +20,10 @@ log = logging.getLogger("vdm.app")
 ERROR_STYLE = "color:#b00020;font-size:12px;"
 LABEL_WIDTH = "175px"
 
+CONTROLS_COLUMN_WIDTH = "500px"
+"""Width of a screen's column of number controls: one :class:`NumberControl` row (label 175, slider 140,
+field 95 and unit 64 px with their margins, about 490 px) fits on one line."""
+
 
 def error_html(message: str) -> str:
     """The HTML of an error message shown beside a control (escaped, never a traceback)."""
@@ -269,6 +273,10 @@ def on_upload(upload: w.FileUpload, parse: Callable[[str, bytes], object], accep
 FIGURE_CONFIG = {"displaylogo": False, "responsive": True, "showSendToCloud": False, "showEditInChartStudio": False,
                  "modeBarButtonsToRemove": ["sendDataToCloud", "editInChartStudio"], "toImageButtonOptions": {"format": "png", "scale": 2}}
 
+# A plain figure is not "responsive": the mime renderer resizes the figure with its output itself, and a responsive
+# figure fills its parent's height, which an output area does not have: after a resize the figure collapsed to 0 px high.
+PLAIN_FIGURE_CONFIG = {**FIGURE_CONFIG, "responsive": False}
+
 
 def percent_cell(value: float, baseline: float) -> str:
     """A table cell: the change from ``baseline`` to ``value`` in percent of the baseline (blank if it is 0)."""
@@ -326,9 +334,7 @@ class CsvExport:
 def figure_bundle(figure: go.Figure) -> dict:
     """A display_data output of a plain figure, rendered by plotly's mime renderer (offline)."""
     spec = json.loads(figure.to_json())
-    # not "responsive": the mime renderer resizes the figure with its output itself, and a responsive figure fills
-    # its parent's height, which an output area does not have: after a resize the figure collapsed to 0 px high
-    spec["config"] = {**FIGURE_CONFIG, "responsive": False}
+    spec["config"] = PLAIN_FIGURE_CONFIG
     return {"output_type": "display_data", "data": {"application/vnd.plotly.v1+json": spec, "text/plain": "<plotly figure>"}, "metadata": {}}
 
 
