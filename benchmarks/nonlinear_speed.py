@@ -2,7 +2,9 @@
 
 Same process, same road (the paper's track, roads.gillespie(), at 72 km/h), the default time step of
 vdm.simulate (1/20 of the fastest period); median of repeats. Prints each time and its ratio to the
-linear exact solution. Target (issue 13): under 10x the linear one.
+linear exact solution. Target (issue 13): under 10x the linear one. Both paths keep a car's matrices
+between rides (vdm.model.matrices, the regimes of vdm.nonlinear); one line rides a new car object each
+time, so that its regimes are set up within the ride.
 
 Run: ``.venv/bin/python benchmarks/nonlinear_speed.py [--repeats 5]``
 """
@@ -38,6 +40,8 @@ def main(argv=None) -> int:
     cases = {
         "linear (exact, modal)": lambda: vdm.simulate(car, road, speed, duration),
         "stops + rebound damping + lift-off": lambda: vdm.simulate(nonlinear, road, speed, duration),
+        # a car object never ridden before: its regimes' matrices are set up in the ride (a new design in the dashboard)
+        "the same, a new car object each ride": lambda: vdm.simulate(dataclasses.replace(nonlinear), road, speed, duration),
         "skyhook 2000 N s/m (active)": lambda: vdm.simulate(car, road, speed, duration, controller=active.skyhook(2000.0)),
         "semi-active skyhook 100-3000 N s/m": lambda: vdm.simulate(car, road, speed, duration, controller=active.skyhook(2000.0, semi_active=True, c_min=100.0, c_max=3000.0)),
         "LQR (default weights)": lambda: vdm.simulate(car, road, speed, duration, controller=active.lqr(car)),
@@ -49,7 +53,7 @@ def main(argv=None) -> int:
     baseline = timed(cases["linear (exact, modal)"], args.repeats)
     for name, case in cases.items():
         seconds = baseline if name.startswith("linear") else timed(case, args.repeats)
-        print(f"  {name:<38} {1000 * seconds:8.1f} ms   {seconds / baseline:6.1f}x linear   (target < 10x)")
+        print(f"  {name:<40} {1000 * seconds:8.1f} ms   {seconds / baseline:6.1f}x linear   (target < 10x)")
     return 0
 
 

@@ -141,3 +141,68 @@ def test_time_measures_count_the_lift_off_and_the_stop():
     step = ride_over.time[1] - ride_over.time[0]
     assert measures.front.time_on_stop == pytest.approx(step * np.count_nonzero(ride_over.get("front_stop_force")))
     assert measures.front.peak_travel == pytest.approx(np.max(np.abs(ride_over.get("front_suspension_deflection"))))
+
+
+def _adaptive_reference(car, u, dt, initial, controller=None):
+    """The same piecewise-affine car integrated independently: scipy's DOP853 (rtol 1e-11) on x' = A(regime) x + B [u(t), 1].
+
+    The regime is read from the state at every evaluation; the road is linear between samples,
+    as for :func:`integrate`. Nothing of the regime-by-regime solution is used.
+    """
+    import scipy.integrate
+
+    from vdm.nonlinear import _affine_system, regime_of
+
+    systems = {}
+
+    def rate(t, x):
+        k = min(int(t / dt), u.shape[0] - 2)
+        road = u[k] + (t / dt - k) * (u[k + 1] - u[k])
+        key = regime_of(car, x, road, controller)
+        if key not in systems:
+            systems[key] = _affine_system(car, key, controller)
+        state, state_input = systems[key]
+        return state @ x + state_input @ np.append(road, 1.0)
+
+    times = dt * np.arange(u.shape[0])
+    solution = scipy.integrate.solve_ivp(rate, (0.0, times[-1]), initial, method="DOP853", rtol=1e-11, atol=1e-13, t_eval=times, max_step=dt / 4)
+    return solution.y.T
+
+
+@pytest.mark.parametrize("controlled", [False, True], ids=["stops, rebound damping and lift-off", "semi-active skyhook"])
+def test_switching_rides_equal_an_independent_adaptive_integration(controlled):
+    """Where the regime changes hundreds of times (damper direction, stop contact, the semi-active law's branches),
+    the located switches give the adaptive integrator's ride to 1e-6 of each state's peak."""
+    from vdm import active
+
+    car = PAPER if controlled else with_axles(PAPER, bump_stop=vdm.Stop(0.02, 2e5), rebound_stop=vdm.Stop(0.03, 1e5),
+                                               damping_rebound=3 * PAPER.front.damping, tire_lift_off=True)
+    controller = active.skyhook(2000.0, semi_active=True, c_min=100.0, c_max=3000.0) if controlled else None
+    road, speed, dt = (roads.gillespie(), 20.0, 0.005) if controlled else (roads.pothole(0.06, 0.6, 5.0), 15.0, 0.004)
+    steps = 300
+    distance = speed * dt * np.arange(steps)
+    u = np.column_stack([road(distance), road(distance - PAPER.wheelbase)])
+    mats = matrices(car)
+    initial = np.concatenate([np.linalg.solve(mats.stiffness, mats.input_stiffness @ u[0]), np.zeros(4)])
+    states = integrate(car, u, dt, initial, controller)
+    reference = _adaptive_reference(car, u, dt, initial, controller)
+    values = vdm.nonlinear._switches(car, controller).values(states, u) > 0
+    assert np.sum(np.any(values[1:] != values[:-1], axis=1)) > 40  # the regime did change, often
+    np.testing.assert_array_less(np.max(np.abs(states - reference), axis=0), 1e-6 * np.max(np.abs(reference), axis=0))
+
+
+def test_hermite_root_is_exact_on_a_cubic_and_finds_the_crossing_back_after_a_switch():
+    from vdm.regimes import hermite_root
+
+    def value(t):
+        return (t - 0.3) * (t - 0.8) * (t + 1.0)
+
+    def rate(t):
+        return (t - 0.8) * (t + 1.0) + (t - 0.3) * (t + 1.0) + (t - 0.3) * (t - 0.8)
+
+    first = (lambda t: (t - 0.3) * (t - 1.4) * (t + 1.0), lambda t: (t - 1.4) * (t + 1.0) + (t - 0.3) * (t + 1.0) + (t - 0.3) * (t - 1.4))
+    assert hermite_root(first[0](0.0), first[1](0.0), first[0](1.0), first[1](1.0)) == pytest.approx(0.3, abs=1e-14)
+    # a value that changed sign at 0.3 (zero there, or round-off of either sign) crosses back at 0.8
+    for after in (0.3, 0.3 - 1e-13, 0.3 + 1e-13):
+        assert hermite_root(value(0.0), rate(0.0), value(1.0), rate(1.0), after=after) == pytest.approx(0.8, abs=1e-12)
+    assert hermite_root(0.0, 1.0, 1.0, 1.0) == 0.0  # on the surface at the start and leaving it: at once

@@ -62,7 +62,7 @@ class Controller:
     """A damper-like law on one velocity per axle, active or semi-active, with an optional force limit.
 
     Built by :func:`skyhook` and :func:`groundhook`; :mod:`vdm.nonlinear` calls
-    :meth:`regime`, :meth:`law` and :meth:`switching`.
+    :meth:`switch_rows`, :meth:`regime_of_signs` and :meth:`law`.
     """
 
     name: str
@@ -84,23 +84,54 @@ class Controller:
         """Per axle: (ideal row, extension-rate row, wheels, the car's own damping per wheel)."""
         return [(self._ideal_row(lever, wheel, axle.wheels), _extension_rate(lever, wheel), axle.wheels, axle.damping) for axle, lever, wheel in _axles(vehicle)]
 
-    def _branch(self, ideal: float, rate: float, wheels: int) -> int:
-        """Semi-active branch: 0 tracking the ideal force, 1 at c_min, 2 at c_max (per-axle values: per wheel x ``wheels``)."""
-        if not self.semi_active:
-            return 0
-        if ideal * rate >= 0 or rate == 0.0:  # the ideal force would push the way the suspension moves: needs energy
-            return 1
-        wanted = -ideal / rate  # the damping coefficient that gives the ideal force (per axle)
-        return 1 if wanted < self.c_min * wheels else (2 if wanted > self.c_max * wheels else 0)
+    def switch_rows(self, vehicle: Vehicle) -> list[tuple[np.ndarray, float]]:
+        """The affine switching functions ``row . x + constant`` whose signs give the regime (:meth:`regime_of_signs`).
 
-    def regime(self, vehicle: Vehicle, x: np.ndarray) -> tuple:
-        key = []
+        Per axle, semi-active: the extension rate ``r``, then ``-U* - c_min r`` and ``-U* - c_max r``
+        (``U*`` the ideal force; finite ``c_max`` only): the damping ``c* = -U*/r`` that would give
+        the ideal force exceeds ``c_min`` (or ``c_max``) where that value has the sign of ``r``.
+        With a finite ``max_force``: the force of each branch less and plus the limit.
+        """
+        rows = []
         for ideal_row, rate_row, wheels, own in self._rows(vehicle):
-            ideal, rate = x @ ideal_row, x @ rate_row
-            branch = self._branch(ideal, rate, wheels)
-            force = x @ self._force_row(ideal_row, rate_row, wheels, own, branch)
-            limit = self.max_force * wheels
-            key.append((branch, 1 if force > limit else (-1 if force < -limit else 0)))
+            if self.semi_active:
+                rows.append((rate_row, 0.0))
+                rows.append((-ideal_row - self.c_min * wheels * rate_row, 0.0))
+                if math.isfinite(self.c_max):
+                    rows.append((-ideal_row - self.c_max * wheels * rate_row, 0.0))
+            if math.isfinite(self.max_force):
+                limit = self.max_force * wheels
+                for branch in (0, 1, 2) if self.semi_active else (0,):
+                    force = self._force_row(ideal_row, rate_row, wheels, own, branch)
+                    rows.extend([(force, -limit), (force, limit)])
+        return rows
+
+    def regime_of_signs(self, vehicle: Vehicle, positive) -> tuple:
+        """``((branch, saturated) front, (...) rear)`` from which :meth:`switch_rows` values are > 0.
+
+        branch (semi-active): 0 tracking the ideal force, 1 at c_min (also where the ideal force would
+        need energy, ``c* <= 0``), 2 at c_max; 0 when active. saturated: 1 above ``max_force``, -1 below
+        ``-max_force``, else 0.
+        """
+        key, i = [], 0
+        for _ in range(2):
+            branch = 0
+            if self.semi_active:
+                rate_positive, above_min = positive[i], positive[i + 1]
+                above_max = math.isfinite(self.c_max) and positive[i + 2]
+                i += 3 if math.isfinite(self.c_max) else 2
+                if math.isfinite(self.c_max) and above_max == rate_positive:
+                    branch = 2
+                elif above_min == rate_positive:
+                    branch = 0
+                else:
+                    branch = 1
+            saturated = 0
+            if math.isfinite(self.max_force):
+                over, under = positive[i + 2 * branch], positive[i + 2 * branch + 1]
+                saturated = 1 if over else (-1 if not under else 0)
+                i += 6 if self.semi_active else 2
+            key.append((branch, saturated))
         return tuple(key)
 
     def _force_row(self, ideal_row, rate_row, wheels, own, branch) -> np.ndarray:
@@ -127,23 +158,6 @@ class Controller:
             else:
                 gain[side] = self._force_row(ideal_row, rate_row, wheels, own, branch)
         return gain, constant
-
-    def switching(self, vehicle: Vehicle, x: np.ndarray) -> list[float]:
-        values = []
-        for ideal_row, rate_row, wheels, own in self._rows(vehicle):
-            ideal, rate = x @ ideal_row, x @ rate_row
-            if self.semi_active:
-                values.append(ideal * rate)  # where the ideal force stops being dissipative
-                values.append(rate * (-ideal - self.c_min * wheels * rate))  # c* = c_min
-                if math.isfinite(self.c_max):
-                    values.append(rate * (-ideal - self.c_max * wheels * rate))  # c* = c_max
-            if math.isfinite(self.max_force):
-                if np.ndim(x) == 1:
-                    force = x @ self._force_row(ideal_row, rate_row, wheels, own, self._branch(ideal, rate, wheels))
-                else:  # many states at once (vdm.nonlinear scans a block): each with its own branch
-                    force = np.array([state @ self._force_row(ideal_row, rate_row, wheels, own, self._branch(i, r, wheels)) for state, i, r in zip(x, ideal, rate)])
-                values.extend([force - self.max_force * wheels, force + self.max_force * wheels])
-        return values
 
 
 def _common(c_passive, semi_active, c_min, c_max, max_force):
@@ -198,10 +212,17 @@ class LQRController:
     max_force: float = math.inf  # [N per wheel]
     wheels: tuple = (2, 2)
 
-    def regime(self, vehicle: Vehicle, x: np.ndarray) -> tuple:
-        forces = -self.gain @ x
-        limits = self.max_force * np.array(self.wheels)
-        return tuple(int(np.sign(f)) if abs(f) > limit else 0 for f, limit in zip(forces, limits))
+    def switch_rows(self, vehicle: Vehicle) -> list[tuple[np.ndarray, float]]:
+        """Per axle, with a finite ``max_force``: the force ``-K x`` less and plus the limit (affine in the state)."""
+        if not math.isfinite(self.max_force):
+            return []
+        return [(-self.gain[side], sign * self.max_force * self.wheels[side]) for side in range(2) for sign in (-1.0, 1.0)]
+
+    def regime_of_signs(self, vehicle: Vehicle, positive) -> tuple:
+        """Per axle: 1 above ``max_force``, -1 below ``-max_force``, else 0 (from the signs of :meth:`switch_rows`)."""
+        if not math.isfinite(self.max_force):
+            return (0, 0)
+        return tuple(1 if positive[2 * side] else (-1 if not positive[2 * side + 1] else 0) for side in range(2))
 
     def law(self, vehicle: Vehicle, key: tuple):
         gain, constant = -self.gain.copy(), np.zeros(2)
@@ -210,15 +231,6 @@ class LQRController:
                 gain[side] = 0.0
                 constant[side] = saturated * self.max_force * self.wheels[side]
         return gain, constant
-
-    def switching(self, vehicle: Vehicle, x: np.ndarray) -> list:
-        if not math.isfinite(self.max_force):
-            return []
-        forces = -(x @ self.gain.T).T
-        limits = self.max_force * np.array(self.wheels)
-        if np.ndim(x) > 1:
-            limits = limits[:, None]
-        return list(forces - limits) + list(forces + limits)
 
 
 def lqr(vehicle: Vehicle, comfort: float = 1.0, travel: float = 1e3, tire: float = 1e4, effort: float = 1e-6, max_force: float = math.inf) -> LQRController:

@@ -36,13 +36,19 @@ damper's at zero velocity, the tyre's at the lift-off load). Between two changes
 of *regime* (which stop is in contact, which way each damper moves, whether each
 tyre touches, which controller branch is active) the car is a linear system with
 a constant term, solved exactly for a road linear between samples, as the linear
-path does (:func:`vdm.discrete.discretise_foh`, one set of matrices per regime,
-cached). When the regime changes within a step, the switching instant is found
-(regula falsi on the exact solution of the old regime, to about 1e-10 of the step)
-and the step is finished in the new regime. So the only errors are the road's
-piecewise-linear sampling, the same as the linear path's, and the location of
-the switches: no integrator tolerance to tune, and a car that never leaves its
-first regime gives the linear result to round-off.
+path does (:mod:`vdm.regimes`: one set of matrices per regime, kept per car). The
+regime is the sign pattern of affine *switching values* (:class:`_SwitchTable`,
+and a controller's :meth:`switch_rows`). When a value changes sign within a step,
+the crossing is located on the cubic Hermite interpolant of its exact path, from
+its values and rates at the step's ends (error about ``(omega dt)^4 / 384`` of its
+amplitude: below 1e-4 of a step at the default 20 samples per period of the fastest
+mode, and the forces are continuous there, so the ride's error is of second order in
+that), and the step is finished in the new regime. So the only errors are the road's
+piecewise-linear sampling, the same as the linear path's, and the location of the
+switches: no integrator tolerance to tune, and a car that never leaves its first
+regime gives the linear result to round-off. Checked against scipy's adaptive DOP853
+at rtol 1e-11 on rides with hundreds of switches (``tests/test_nonlinear.py``: within
+1e-6 of each state's peak).
 """
 
 from __future__ import annotations
@@ -51,19 +57,13 @@ import dataclasses
 
 import numpy as np
 
-from .discrete import _modal_recursion, discretise_foh, foh_gains
 from .model import matrices
 from .outputs import output_map, row
 from .parameters import Axle, Vehicle
+from .regimes import MAX_BLOCK, Regime, hermite_root
 from .statics import static_deflection
 
 __all__ = ["AxleForces", "regime_of", "regimes_of", "integrate", "axle_forces", "rates"]
-
-SWITCH_TOLERANCE = 1e-10
-"""Relative position within a step to which a regime change is located."""
-
-MAX_BISECTION_STEPS = 40
-"""Bisection steps to locate a regime that is left and re-entered within one step."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -182,13 +182,30 @@ def _extension(law: _AxleLaw, x: np.ndarray) -> tuple[float, float]:
     return x[..., :4] @ law.deflection, x[..., 4:] @ law.deflection
 
 
+def _switches(vehicle: Vehicle, controller=None) -> _SwitchTable:
+    """The car's switching table (:class:`_SwitchTable`) with the controller's rows after its own (all affine)."""
+    table = _car(vehicle)[1]
+    extra = [] if controller is None else controller.switch_rows(vehicle)
+    if not extra:
+        return table
+    return _SwitchTable(np.vstack([table.state, *[row for row, _ in extra]]), np.vstack([table.road, np.zeros((len(extra), 2))]),
+                        np.concatenate([table.constant, [constant for _, constant in extra]]),
+                        table.meaning + tuple(("controller", i) for i in range(len(extra))))
+
+
+def _key(vehicle: Vehicle, controller, table: _SwitchTable, positive) -> tuple:
+    """The regime (a hashable key) of the sign pattern ``positive`` of :func:`_switches`'s values."""
+    own = _car(vehicle)[1].constant.size
+    key = table.regime(positive[:own])
+    if controller is not None:
+        key += (controller.regime_of_signs(vehicle, positive[own:]),)
+    return key
+
+
 def regime_of(vehicle: Vehicle, x: np.ndarray, road: np.ndarray, controller=None) -> tuple:
     """The regime (a hashable key) of the car in state ``x`` over road heights ``road`` (front, rear) [m]."""
-    table = _car(vehicle)[1]
-    key = table.regime(table.values(np.asarray(x), np.asarray(road)) > 0)
-    if controller is not None:
-        key += (controller.regime(vehicle, x),)
-    return key
+    table = _switches(vehicle, controller)
+    return _key(vehicle, controller, table, table.values(np.asarray(x, dtype=float), np.asarray(road, dtype=float)) > 0)
 
 
 def _axle_rows(law: _AxleLaw, regime: tuple[int, int, int]):
@@ -263,18 +280,17 @@ def _affine_system(vehicle: Vehicle, key: tuple, controller=None):
 def regimes_of(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=None) -> dict:
     """The samples of a ride grouped by regime: ``{key: sample indices}``.
 
-    The regime of a sample is set by the signs of its switching functions, so each
-    distinct sign pattern is read once (:func:`regime_of` on one of its samples).
+    The regime of a sample is set by the signs of its switching values: each sample's
+    pattern is read as the bits of an integer, and each distinct pattern keyed once.
     """
-    n = states.shape[0]
-    values = _switching(vehicle, states, roads, controller)
-    if values.size == 0:
-        return {regime_of(vehicle, states[0], roads[0], controller): np.arange(n)}
-    patterns, inverse = np.unique(values > 0, axis=0, return_inverse=True)
+    table = _switches(vehicle, controller)
+    positive = table.values(states, roads) > 0  # (n, s)
+    codes = positive @ (1 << np.arange(positive.shape[1], dtype=np.int64))
     groups: dict = {}
-    for p in range(patterns.shape[0]):
-        samples = np.flatnonzero(inverse.ravel() == p)
-        key = regime_of(vehicle, states[samples[0]], roads[samples[0]], controller)
+    distinct, first, inverse = np.unique(codes, return_index=True, return_inverse=True)
+    for p, sample in enumerate(first):
+        samples = np.flatnonzero(inverse == p)
+        key = _key(vehicle, controller, table, positive[sample])
         groups[key] = np.concatenate([groups[key], samples]) if key in groups else samples
     return groups
 
@@ -313,260 +329,118 @@ def rates(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=No
     return result
 
 
-def _switching(vehicle: Vehicle, x: np.ndarray, road: np.ndarray, controller=None) -> np.ndarray:
-    """The switching values: the car's own (:class:`_SwitchTable`), then the controller's.
-
-    One state (8,) and its road (2,): (s,); many states (m, 8) and roads (m, 2): (m, s).
-    The regime (:func:`regime_of`) is constant while no value changes sign.
-    """
-    x, road = np.asarray(x), np.asarray(road)
-    values = _car(vehicle)[1].values(x, road)
-    if controller is None:
-        return values
-    extra = controller.switching(vehicle, x)
-    if not len(extra):
-        return values
-    return np.concatenate([values, extra]) if x.ndim == 1 else np.column_stack([values, *extra])
-
-
-class _Regime:
-    """One regime's exact solution from a state over any fraction of a step: modal when the modes allow, else expm."""
-
-    def __init__(self, vehicle: Vehicle, key: tuple, controller=None):
-        self.state, self.state_input = _affine_system(vehicle, key, controller)
-        eigenvalues, vectors = np.linalg.eig(self.state)
-        self.modal = np.linalg.cond(vectors) < 1e6 and np.min(np.abs(eigenvalues)) > 1e-9
-        if self.modal:
-            self.eigenvalues, self.vectors = eigenvalues, vectors
-            self.inverse = np.linalg.inv(vectors)
-            self.drive = self.inverse @ self.state_input  # (8, 3)
-        self._steps: dict = {}
-        self._gains: dict = {}
-
-    def advance(self, x: np.ndarray, a: np.ndarray, b: np.ndarray, length: float, cache: bool = False) -> np.ndarray:
-        """The state after ``length`` [s] from ``x``, the input going linearly from ``a`` to ``b`` (each [front, rear, 1]).
-
-        ``cache``: keep the step's matrices (for the whole steps, all of one length).
-        """
-        if length <= 0.0:
-            return x
-        if cache or not self.modal:
-            transition, g1, g2 = self._step(length)
-            return transition @ x + g1 @ a + g2 @ (b - a)
-        return self.path(x, a, b, length)(1.0)
-
-    def path(self, x: np.ndarray, a: np.ndarray, b: np.ndarray, length: float):
-        """``state(fraction)``: :meth:`advance` over ``fraction`` of ``length``, the input on its way from ``a`` to ``b``.
-
-        For locating a switch: the modal coordinates of ``x`` and of the inputs are taken
-        once, so each evaluation costs one :func:`foh_gains` and one 8 x 8 product.
-        """
-        if not self.modal:
-            return lambda fraction: self.advance(x, a, a + fraction * (b - a), fraction * length)
-        z0, da, db = self.inverse @ x, self.drive @ a, self.drive @ (b - a)
-
-        def state(fraction: float) -> np.ndarray:
-            if fraction <= 0.0:
-                return x
-            mu, g1, g2 = foh_gains(self.eigenvalues, fraction * length)
-            return (self.vectors @ (mu * z0 + g1 * da + (fraction * g2) * db)).real
-
-        return state
-
-    def propagate(self, x: np.ndarray, inputs: np.ndarray, step: float) -> np.ndarray:
-        """States after each of ``len(inputs) - 1`` whole steps from ``x`` (modal regimes only), vectorised over time.
-
-        ``inputs`` (m + 1, 3): the road samples and the constant 1, linear between samples.
-        """
-        if inputs.shape[0] <= SHORT_BLOCK + 1:  # a few steps: a loop of 8 x 8 products is cheaper than a filter per mode
-            transition, g1, g2 = self._step(step)
-            forcing = inputs[:-1] @ (g1 - g2).T + inputs[1:] @ g2.T
-            states = np.empty((forcing.shape[0], 8))
-            for k in range(forcing.shape[0]):
-                x = states[k] = transition @ x + forcing[k]
-            return states
-        mu, g1, g2 = self._gains.get(step) or self._gains.setdefault(step, foh_gains(self.eigenvalues, step))
-        driven = inputs @ self.drive.T  # (m + 1, 8)
-        forcing = driven[:-1] * (g1 - g2) + driven[1:] * g2
-        return _modal_recursion(mu, self.vectors, forcing, self.inverse @ x)[1:]
-
-    def _step(self, length: float):
-        """``Phi, G1, G2`` of a step of ``length``, kept for the 64 lengths first asked for."""
-        cached = self._steps.get(length)
-        if cached is None:
-            cached = self._matrices(length)
-            if len(self._steps) < 64:
-                self._steps[length] = cached
-        return cached
-
-    def _matrices(self, length: float):
-        """``Phi, G1, G2`` of one step of ``length`` [s] (:func:`vdm.discrete.discretise_foh`)."""
-        if self.modal:
-            mu, g1, g2 = foh_gains(self.eigenvalues, length)
-            return ((self.vectors * mu) @ self.inverse).real, ((self.vectors * g1) @ self.drive).real, ((self.vectors * g2) @ self.drive).real
-        return discretise_foh(self.state, self.state_input, length)
-
-
 def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, controller=None) -> np.ndarray:
     """States (n, 8) of the piecewise-affine car over road samples ``u`` (n, 2) every ``dt`` [s] from ``initial``.
 
-    See the module docstring for the method. The road is linear between samples.
-    Runs of samples in one regime are propagated at once (the modal recursion of the
-    linear path, in blocks that double while the regime holds); the first sample whose
-    switching functions change sign is taken again step by step, and within that step
-    the change is located on the old regime's exact path (regula falsi, Illinois, on the
-    switching value that changed sign).
+    See the module docstring for the method. The road is linear between samples. Runs
+    of samples in one regime are propagated a block at a time (:meth:`vdm.regimes.Regime.ahead`,
+    blocks that double while the regime holds). At the first sample where a switching
+    value has changed sign, the crossing is located within its step (:func:`_switch`),
+    and the new regime carries on from a *virtual start*: the state at the step's start
+    from which the new regime passes through the state at the crossing (the old regime's
+    exact one there, propagated back in the new regime). The next block is then taken
+    from that start, so a switch costs two part steps and no more.
     """
+    table = _switches(vehicle, controller)
+    n = u.shape[0]
+    inputs = np.column_stack([u, np.ones(n)])
+    levels = u @ table.road.T + table.constant  # (n, s): the road's and the constants' part of each switching value
+    slopes = np.diff(u, axis=0) @ table.road.T  # (n - 1, s): the road part's change over each step
     regimes: dict = {}
 
-    def regime(key):
-        if key not in regimes:
-            regimes[key] = _Regime(vehicle, key, controller)
-        return regimes[key]
+    def regime(pattern: np.ndarray) -> Regime:
+        code = pattern.tobytes()
+        found = regimes.get(code)
+        if found is None:
+            found = regimes[code] = _regime(vehicle, controller, table, pattern, dt)
+        return found
 
-    n = u.shape[0]
     states = np.empty((n, 8))
-    states[0] = initial
-    x = np.asarray(initial, dtype=float)
-    k, block = 0, FIRST_BLOCK
-    inputs = np.column_stack([u, np.ones(n)])
+    states[0] = x = np.asarray(initial, dtype=float)
+    pattern = table.values(x, u[0]) > 0
+    k, block, valid_from = 0, FIRST_BLOCK, 0.0  # x: the state at sample k on the regime's path, which holds from valid_from of step k
+    switched_at, switches = -1, 0
     while k < n - 1:
-        key = regime_of(vehicle, x, u[k], controller)
-        law = regime(key)
-        known = None  # what the block scan already knows of the step with the switch
-        if law.modal:
-            m = min(block, n - 1 - k)
-            ahead = law.propagate(x, inputs[k:k + m + 1], dt)  # samples k+1 .. k+m
-            begin = _switching(vehicle, x, u[k], controller)
-            values = _switching(vehicle, ahead, u[k + 1:k + m + 1], controller)
-            flips = np.flatnonzero(np.any((values > 0) != (begin > 0), axis=1)) if begin.size else np.array([], dtype=int)
-            stay = m if flips.size == 0 else int(flips[0])
-            if stay:
-                states[k + 1:k + stay + 1] = ahead[:stay]
-                x, k, begin = ahead[stay - 1], k + stay, values[stay - 1]
-            if flips.size == 0:
-                block *= 2
-                continue
-            block = FIRST_BLOCK
-            if stay:
-                key = regime_of(vehicle, x, u[k], controller)
-            if regime(key) is law:
-                known = (ahead[stay], begin, values[stay])  # the old regime's whole step and its switching values
-        x = _one_step(vehicle, controller, regime, x, u[k], u[k + 1], dt, known)  # the step with the switch
-        states[k + 1] = x
-        k += 1
+        law = regime(pattern)
+        m = min(block, n - 1 - k)
+        ahead = law.ahead(x, inputs, k, m)  # samples k+1 .. k+m, if the regime holds
+        ahead_values = ahead @ table.state.T + levels[k + 1:k + m + 1]
+        flipped = ((ahead_values > 0) != pattern).any(axis=1)
+        stay = int(flipped.argmax())
+        if not flipped[stay]:
+            states[k + 1:k + m + 1] = ahead
+            x, k, valid_from, block = ahead[-1], k + m, 0.0, min(2 * block, MAX_BLOCK)
+            continue
+        if stay:
+            states[k + 1:k + stay + 1] = ahead[:stay]
+            x, k, valid_from = ahead[stay - 1], k + stay, 0.0
+            start_values = ahead_values[stay - 1]
+        else:
+            start_values = table.state @ x + levels[k]  # of the (virtual) start
+        switches = switches + 1 if switched_at == k else 1
+        switched_at = k
+        if switches > MAX_SWITCHES_PER_STEP:  # chattering: finish the step in this regime, carry on in the one at its end
+            states[k + 1] = x = ahead[0]
+            pattern, k, valid_from = ahead_values[0] > 0, k + 1, 0.0
+            continue
+        x, pattern, valid_from = _switch(law, regime, inputs, slopes, k, x, start_values, ahead[stay], ahead_values[stay], pattern, valid_from)
+        block = FIRST_BLOCK
     return states
 
 
+_REGIMES: dict = {}
+
+
+def _regime(vehicle: Vehicle, controller, table: _SwitchTable, pattern: np.ndarray, dt: float) -> Regime:
+    """The regime of sign pattern ``pattern``, kept per car (by identity, as :func:`_car` keeps the laws), controller and step.
+
+    Kept by the regime's key, not the pattern: the rows of a semi-active law give several
+    patterns for one regime. A controller is compared by value where it can be hashed
+    (skyhook and groundhook: a few numbers), else by identity (LQR holds arrays).
+    """
+    key = _key(vehicle, controller, table, pattern)
+    try:
+        hash(controller)
+        controller_key = controller
+    except TypeError:
+        controller_key = id(controller)
+    cache_key = (id(vehicle), controller_key, dt, key)
+    cached = _REGIMES.get(cache_key)
+    if cached is None or cached[0] is not vehicle or (controller_key != controller and cached[1] is not controller):
+        if len(_REGIMES) >= 512:
+            _REGIMES.clear()
+        cached = _REGIMES[cache_key] = (vehicle, controller, Regime(*_affine_system(vehicle, key, controller), dt, table.state))
+    return cached[2]
+
+
 FIRST_BLOCK = 8
-"""Samples propagated at once after a regime change; doubled while the regime holds."""
+"""Samples propagated at once after a regime change; doubled while the regime holds, up to MAX_BLOCK."""
 
-SHORT_BLOCK = 64
-"""Blocks of up to this many steps are stepped with the step's matrices; longer ones by the modal filters."""
+MAX_SWITCHES_PER_STEP = 16
+"""Regime changes located within one step at most; a step with more is finished in the last regime."""
+
+SIMULTANEOUS = 1e-9
+"""Switching values whose crossings are this close (as fractions of a step) change the regime together."""
 
 
-def _one_step(vehicle, controller, regime, x, u0, u1, dt, known=None) -> np.ndarray:
-    """One step from road sample ``u0`` to ``u1``, switching regime where the path crosses a switching surface.
+def _switch(law: Regime, regime, inputs, slopes, k: int, x0, values0, x1, values1, pattern, valid_from: float):
+    """Locate the first crossing in step ``k`` after ``valid_from``; ``(virtual start, pattern, crossing)`` of the new regime.
 
-    ``known``: ``(end state, switching values at the start, at the end)`` of the whole step in
-    the regime at its start, when the caller has them already.
+    ``x0``, ``x1``: the (virtual) start and the end of step ``k`` on the path of ``law``, the
+    regime of ``pattern``; ``values0``, ``values1`` their switching values. Each value that
+    changed sign is located on the cubic Hermite interpolant of its exact path over the step
+    (:func:`vdm.regimes.hermite_root`, from its values and rates at both ends), the earliest
+    wins; the old regime's exact state there is propagated back to the step's start in the
+    new regime (:meth:`vdm.regimes.Regime.part` with a negative length).
     """
-    start = 0.0  # fraction of the step done
-    for _ in range(16):  # at most this many regime changes in one step
-        road = _lerp(u0, u1, start)
-        key = regime_of(vehicle, x, road, controller)
-        law = regime(key)
-        a, b = np.append(road, 1.0), np.append(u1, 1.0)
-        length = (1.0 - start) * dt
-        if start == 0.0 and known is not None:
-            candidate, begin, end = known
-        else:
-            candidate = law.advance(x, a, b, length, cache=start == 0.0)
-            begin, end = None, None
-        if regime_of(vehicle, candidate, u1, controller) == key:
-            return candidate
-        path = law.path(x, a, b, length)
-        fraction = _first_switch(vehicle, controller, key, path, road, u1, begin, end)
-        part = max(fraction, SWITCH_TOLERANCE)
-        x = path(part)
-        start += part * (1.0 - start)
-        if start >= 1.0 - SWITCH_TOLERANCE:
-            break
-    return x
-
-
-def _lerp(u0, u1, fraction):
-    return u0 + fraction * (u1 - u0)
-
-
-def _first_switch(vehicle, controller, key, path, road0, road1, begin=None, end=None) -> float:
-    """Fraction of the step at which ``path`` (:meth:`_Regime.path`) first crosses a switching surface (just past it).
-
-    :func:`_past_root` on each switching value that changed sign over the step, to about
-    :data:`SWITCH_TOLERANCE`; the earliest root wins. The car's own values are affine in
-    the state (:class:`_SwitchTable`): each evaluation takes one row of it.
-    """
-    table = _car(vehicle)[1]
-    own = table.constant.size
-
-    def value(fraction: float, i: int) -> float:
-        moved, road = path(fraction), _lerp(road0, road1, fraction)
-        if i < own:
-            return float(table.state[i] @ moved + table.road[i] @ road + table.constant[i])
-        return float(_switching(vehicle, moved, road, controller)[i])
-
-    if begin is None:
-        begin, end = _switching(vehicle, path(0.0), road0, controller), _switching(vehicle, path(1.0), road1, controller)
-    changed = np.flatnonzero(np.sign(begin) != np.sign(end))
-    if changed.size == 0:
-        # the regime left and came back within the step: bisect on the regime itself
-        return _bisect_regime(vehicle, controller, key, path, road0, road1)
-    earliest = 1.0
-    for i in changed:
-        earliest = min(earliest, _past_root(lambda fraction: value(fraction, int(i)), float(begin[i]), float(end[i])))
-    return earliest
-
-
-def _past_root(function, at_start: float, at_end: float) -> float:
-    """A fraction just past the root of ``function`` on [0, 1] (within :data:`SWITCH_TOLERANCE`, on the end's side).
-
-    The Illinois variant of regula falsi from the values at both ends (known already, so
-    its first estimate costs one evaluation): superlinear on the smooth switching values
-    of one step, usually three or four evaluations, and it keeps the root bracketed.
-    """
-    low, high, f_low, f_high, kept = 0.0, 1.0, at_start, at_end, 0
-    for _ in range(MAX_BISECTION_STEPS + 20):
-        if high - low < SWITCH_TOLERANCE:
-            break
-        guess = (low * f_high - high * f_low) / (f_high - f_low)
-        if not low < guess < high:
-            guess = 0.5 * (low + high)
-        value = function(guess)
-        if value == 0.0:
-            return min(1.0, guess + SWITCH_TOLERANCE)
-        if (value > 0) == (f_high > 0):
-            high, f_high = guess, value
-            if kept == -1:
-                f_low *= 0.5  # the low end was kept twice: halve its value (Illinois)
-            kept = -1
-        else:
-            low, f_low = guess, value
-            if kept == 1:
-                f_high *= 0.5
-            kept = 1
-        if abs(value) <= SWITCH_TOLERANCE * (abs(at_start) + abs(at_end)):  # within about the tolerance of the root
-            return guess if (value > 0) == (at_end > 0) else min(1.0, guess + SWITCH_TOLERANCE)
-    return high
-
-
-def _bisect_regime(vehicle, controller, key, path, road0, road1) -> float:
-    low, high = 0.0, 1.0
-    for _ in range(MAX_BISECTION_STEPS):
-        middle = 0.5 * (low + high)
-        if regime_of(vehicle, path(middle), _lerp(road0, road1, middle), controller) == key:
-            low = middle
-        else:
-            high = middle
-        if high - low < SWITCH_TOLERANCE:
-            break
-    return high
+    rows = np.flatnonzero((values1 > 0) != pattern)
+    r0, r1 = (law.step_rates(np.array([x0, x1]), inputs[k:k + 2]) + slopes[k]).tolist()  # per unit fraction of the step
+    v0, v1 = values0.tolist(), values1.tolist()  # Python floats: faster scalar arithmetic than numpy's
+    roots = [hermite_root(v0[i], r0[i], v1[i], r1[i], after=valid_from) for i in rows]
+    first = min(roots)
+    pattern = pattern.copy()
+    for i, t in zip(rows, roots):
+        if t - first <= SIMULTANEOUS:  # values that cross together (a semi-active law's rows all vanish with the rate)
+            pattern[i] = not pattern[i]
+    crossing = law.part(x0, inputs, k, 0.0, first)
+    return regime(pattern).part(crossing, inputs, k, first, 0.0), pattern, first

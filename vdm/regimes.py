@@ -1,0 +1,193 @@
+"""The exact solution of the car in one regime, and where within a step a switching value crosses zero.
+
+Used by :func:`vdm.nonlinear.integrate`. Within one regime the car is the affine
+system ``x' = A x + B [u_front, u_rear, 1]`` (``u`` the road heights under the tyres
+[m], linear between samples ``dt`` apart; the 1 carries the regime's constant
+forces), solved exactly in two ways:
+
+* **whole steps** from sample ``k``: ``x_{k+j} = Phi^j x_k + sum_{i<j} Phi^(j-1-i) w_{k+i}``,
+  where ``x_{k+1} = Phi x_k + w_k`` is the exact first-order-hold step
+  (:func:`vdm.discrete.discretise_foh`, in the modes of ``A``). The powers of ``Phi`` and the
+  block Toeplitz matrix of the sum are kept per regime, so a block of up to
+  :data:`MAX_BLOCK` steps costs two matrix-vector products;
+* **part of a step**, between any two fractions of it, forwards or backwards in time:
+  the modal first-order hold (``z = V^-1 x``; :func:`vdm.discrete.foh_gains`), for switches.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .discrete import discretise_foh, foh_gains
+from .model import MODAL_CONDITION_LIMIT
+
+__all__ = ["Regime", "hermite_root", "MAX_BLOCK"]
+
+MAX_BLOCK = 16
+"""Most steps propagated at once (the powers ``Phi^1 .. Phi^MAX_BLOCK`` and a (8 MAX_BLOCK)^2 matrix are kept per regime)."""
+
+_INPUT_LAG = np.clip(np.subtract.outer(np.arange(MAX_BLOCK) + 1, np.arange(MAX_BLOCK + 1)), 0, MAX_BLOCK)
+"""For row block j (sample k+j+1) and input l (u_{k+l}): the index j + 1 - l into ``lags`` (0: only F2, the input at the step's end)."""
+_INPUT_USED = (np.subtract.outer(np.arange(MAX_BLOCK) + 1, np.arange(MAX_BLOCK + 1)) >= 0)[:, :, None, None]
+
+SMALLEST_MODAL_EIGENVALUE = 1e-3
+"""[1/s] Below this, a regime is solved by the matrix exponential, not in its modes.
+
+The part-step gains drop :func:`vdm.discrete.foh_gains`'s series for small ``lambda h``:
+their absolute error is then about ``eps / |lambda|`` [s] (see :meth:`Regime.part`),
+negligible unless an eigenvalue is nearly zero (a free body: both axles in the air).
+"""
+
+
+class Regime:
+    """One regime's exact solution over a ride's road samples.
+
+    Parameters
+    ----------
+    state, state_input : ndarray
+        ``A`` (8, 8) [SI, 1/s and 1/s^2] and ``B`` (8, 3) of ``x' = A x + B [u, 1]``.
+    dt : float
+        The sample interval [s].
+    switch_rows : ndarray
+        (s, 8): the state part ``W`` of the ride's switching values ``s = W x + (road part)``;
+        their rates ``W A x + W B [u, 1]`` (without the road part's own rate) are kept for
+        :func:`hermite_root`.
+
+    The methods take the ride's inputs ``[u_front, u_rear, 1]`` (n, 3) [m]: nothing here depends
+    on the road, so a regime is set up once per car, controller and step (:func:`vdm.nonlinear.integrate`
+    keeps them, as :func:`vdm.model.matrices` keeps the linear car's).
+    """
+
+    def __init__(self, state: np.ndarray, state_input: np.ndarray, dt: float, switch_rows: np.ndarray):
+        self.state, self.state_input, self.dt = state, state_input, dt
+        self.step_rate_rows, self.step_rate_inputs = dt * (switch_rows @ state), dt * (switch_rows @ state_input)
+        eigenvalues, vectors = np.linalg.eig(state)
+        inverse = np.linalg.inv(vectors)
+        condition = np.linalg.norm(vectors, 1) * np.linalg.norm(inverse, 1)  # the 1-norm condition number, without an SVD
+        self.modal = bool(condition < MODAL_CONDITION_LIMIT and np.min(np.abs(eigenvalues)) > SMALLEST_MODAL_EIGENVALUE)
+        if self.modal:
+            self.eigenvalues, self.vectors, self.inverse = eigenvalues, vectors, inverse
+            drive = inverse @ state_input  # the modal drive d = V^-1 B [u, 1]
+            mu, g1, g2 = foh_gains(eigenvalues, dt)
+            transition = ((vectors * mu) @ inverse).real
+            first, ramp = ((vectors * g1) @ drive).real, ((vectors * g2) @ drive).real
+            # for part steps (see part), from [u_k, 1, u_{k+1}, 1]: D_k = (d_k + c_k / (lambda dt)) / lambda,
+            # C_k = c_k / lambda and P_k = c_k / (lambda dt), with c_k = d_{k+1} - d_k the drive's change over the step
+            reciprocal = (1.0 / eigenvalues)[:, None]
+            per_step = np.hstack([-drive, drive]) * (reciprocal / dt)
+            self.part_terms = np.vstack([reciprocal * (np.hstack([drive, 0 * drive]) + per_step), reciprocal * np.hstack([-drive, drive]), per_step])
+        else:  # nearly defective, or a free body (both axles in the air): the matrix exponential
+            transition, first, ramp = discretise_foh(state, state_input, dt)
+        powers = [np.eye(8), transition]
+        while len(powers) <= MAX_BLOCK:  # Phi^0 .. Phi^MAX_BLOCK by doubling
+            powers.extend(np.stack(powers[1:]) @ powers[-1])
+        powers = np.stack(powers[:MAX_BLOCK + 1])
+        self.powers = powers[1:].reshape(-1, 8)  # (8 MAX_BLOCK, 8): Phi^1 .. Phi^MAX_BLOCK stacked
+        # x_{k+j+1} = Phi^(j+1) x_k + sum_{i<=j} Phi^(j-i) w_{k+i},  w_i = F1 [u_i, 1] + F2 [u_{i+1}, 1] (F1 = G1 - G2, F2 = G2):
+        # the input u_{k+l} reaches x_{k+j+1} through Phi^(D-1) F1 + Phi^D F2 with D = j + 1 - l (no F1 term at D = 0,
+        # no F2 term at l = 0: u_k only starts the first step)
+        with_first = powers @ (first - ramp)   # Phi^d F1, d = 0 .. J
+        with_ramp = powers @ ramp              # Phi^d F2
+        lags = np.concatenate([np.zeros((1, 8, 3)), with_first[:MAX_BLOCK]]) + with_ramp
+        blocks = lags[_INPUT_LAG] * _INPUT_USED  # (J, J + 1, 8, 3): row block j (sample k+j+1), input l (u_{k+l})
+        blocks[:, 0] = with_first[:MAX_BLOCK]
+        self.response = blocks.transpose(0, 2, 1, 3).reshape(8 * MAX_BLOCK, 3 * (MAX_BLOCK + 1))
+        self._blocks: dict = {}
+
+    def ahead(self, x: np.ndarray, inputs: np.ndarray, k: int, steps: int) -> np.ndarray:
+        """States (steps, 8) at samples ``k + 1 .. k + steps`` from state ``x`` at sample ``k`` (steps <= MAX_BLOCK)."""
+        matrices = self._blocks.get(steps)
+        if matrices is None:  # contiguous copies: a product with a slice would copy it every time
+            size = 8 * steps
+            matrices = self._blocks[steps] = (self.powers[:size].copy(), self.response[:size, :3 * (steps + 1)].copy())
+        return (matrices[0] @ x + matrices[1] @ inputs[k:k + steps + 1].ravel()).reshape(steps, 8)
+
+    def part(self, x: np.ndarray, inputs: np.ndarray, k: int, start: float, end: float) -> np.ndarray:
+        """The state at fraction ``end`` of step ``k`` from state ``x`` at fraction ``start`` (both in [0, 1], either order).
+
+        ``end < start`` goes back in time: the state from which this regime reaches ``x`` at ``start``.
+        Modal: ``z(h) = e^{lambda h} z + g1 d(start) + g2 (d(end) - d(start))``, ``d`` the modal
+        drive (linear over the step), ``h = (end - start) dt``, ``g1 = (e^{lambda h} - 1) / lambda``
+        and ``g2 = (g1 - h) / (lambda^2 h)`` (:func:`vdm.discrete.foh_gains` without its series:
+        the subtraction loses relative digits when ``lambda h`` is small, but ``g2``'s absolute
+        error stays about ``eps / |lambda|``, and ``g2`` multiplies the drive's change over ``h``).
+        """
+        h = (end - start) * self.dt
+        if h == 0.0:
+            return x
+        if not self.modal:
+            transition, g1, g2 = discretise_foh(self.state, self.state_input, h)
+            change = inputs[k + 1] - inputs[k]
+            return transition @ x + g1 @ (inputs[k] + start * change) + g2 @ ((end - start) * change)
+        # z(h) = (1 + e) z + e [d_k + start c_k + c_k / (lambda dt)] / lambda - h c_k / (lambda dt),  e = e^{lambda h} - 1
+        terms = self.part_terms @ inputs[k:k + 2].ravel()
+        drive, change, per_step = terms[:8], terms[8:16], terms[16:]
+        exponent = np.expm1(self.eigenvalues * h)
+        modal = self.inverse @ x
+        z = modal + exponent * (modal + drive + start * change) - h * per_step
+        return (self.vectors @ z).real
+
+    def step_rates(self, states: np.ndarray, inputs: np.ndarray) -> np.ndarray:
+        """Rates of all switching values per step (``dt`` times their time rates) at ``states`` (m, 8) with ``inputs`` (m, 3).
+
+        Without the road part's own change over the step, which the caller adds.
+        """
+        return states @ self.step_rate_rows.T + inputs @ self.step_rate_inputs.T
+
+
+def hermite_root(at_start: float, rate_start: float, at_end: float, rate_end: float, after: float = 0.0) -> float:
+    """Where on ``(after, 1]`` the cubic Hermite interpolant of a switching value first crosses zero.
+
+    The value and its rate (per unit of the interval) at both ends fix the cubic
+    ``p(t) = c0 + c1 t + c2 t^2 + c3 t^3``; its error on a smooth path is about
+    ``max |p''''| / 384`` (for the car's fastest mode ``(omega dt)^4 / 384`` of the value's
+    amplitude). When ``p(after)`` and ``p(1)`` have opposite signs the root is bracketed:
+    safeguarded Newton. Otherwise the value is zero at ``after`` to round-off (it changed
+    sign there) and crosses back: the smallest root after it of ``(p(t) - p(after)) / (t - after)``.
+    """
+    c0, c1 = at_start, rate_start
+    c2 = -3.0 * at_start - 2.0 * rate_start + 3.0 * at_end - rate_end
+    c3 = 2.0 * at_start + rate_start - 2.0 * at_end + rate_end
+    low = after
+    at_low = c0 + low * (c1 + low * (c2 + low * c3))
+    if at_low == 0.0 and after == 0.0:  # starts on the surface (a rate from rest): it leaves at once
+        return 0.0
+    if at_low == 0.0 or (at_low > 0) == (at_end > 0):  # not bracketed: it crosses back after `after`
+        slope = c1 + low * (2.0 * c2 + 3.0 * low * c3)
+        half_curvature = c2 + 3.0 * low * c3
+        return low + _smallest_quadratic_root(c3, half_curvature, slope, 1.0 - low)
+    high, low_positive = 1.0, at_low > 0
+    t = low + (high - low) * at_low / (at_low - at_end)
+    for _ in range(60):
+        value = c0 + t * (c1 + t * (c2 + t * c3))
+        if value == 0.0:
+            return t
+        if (value > 0) == low_positive:
+            low = t
+        else:
+            high = t
+        slope = c1 + t * (2.0 * c2 + 3.0 * t * c3)
+        guess = t - value / slope if slope != 0.0 else -1.0
+        if not low < guess < high:
+            guess = 0.5 * (low + high)
+        if abs(guess - t) <= 1e-14:
+            return guess
+        t = guess
+    return t
+
+
+def _smallest_quadratic_root(a: float, b: float, c: float, limit: float) -> float:
+    """The smallest root of ``a s^2 + b s + c`` in (0, limit]; ``limit`` if there is none (the crossing taken at the end)."""
+    if a == 0.0:
+        roots = [-c / b] if b != 0.0 else []
+    else:
+        discriminant = b * b - 4.0 * a * c
+        if discriminant < 0.0:
+            roots = []
+        else:
+            q = -0.5 * (b + math.copysign(math.sqrt(discriminant), b))  # the stable pair of formulas
+            roots = [q / a] + ([c / q] if q != 0.0 else [])
+    inside = [s for s in roots if 0.0 < s <= limit]
+    return min(inside) if inside else limit
