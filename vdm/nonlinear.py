@@ -295,13 +295,16 @@ def regimes_of(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controll
     return groups
 
 
-def axle_forces(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=None) -> AxleForces:
-    """The axle forces of a computed ride (states (n, 8), road heights (n, 2)), regime by regime."""
+def axle_forces(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=None, groups: dict | None = None) -> AxleForces:
+    """The axle forces of a computed ride (states (n, 8), road heights (n, 2)), regime by regime.
+
+    ``groups``: the ride's :func:`regimes_of`, if the caller has it already.
+    """
     n = states.shape[0]
     suspension, stop, tyre, actuator = (np.zeros((n, 2)) for _ in range(4))
     contact = np.ones((n, 2), dtype=bool)
     laws = _laws(vehicle)
-    for key, samples in regimes_of(vehicle, states, roads, controller).items():
+    for key, samples in (groups if groups is not None else regimes_of(vehicle, states, roads, controller)).items():
         x = states[samples]
         for side, (law, regime) in enumerate(zip(laws, key[:2])):
             rows = _axle_rows(law, regime)
@@ -319,11 +322,11 @@ def axle_forces(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, control
     return AxleForces(suspension, stop, tyre, actuator, contact)
 
 
-def rates(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=None) -> np.ndarray:
-    """x' (n, 8) of a computed ride, regime by regime."""
+def rates(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=None, groups: dict | None = None) -> np.ndarray:
+    """x' (n, 8) of a computed ride, regime by regime (``groups``: its :func:`regimes_of`, if known)."""
     result = np.empty_like(states)
     inputs = np.column_stack([roads, np.ones(states.shape[0])])
-    for key, samples in regimes_of(vehicle, states, roads, controller).items():
+    for key, samples in (groups if groups is not None else regimes_of(vehicle, states, roads, controller)).items():
         state, state_input = _affine_system(vehicle, key, controller)
         result[samples] = states[samples] @ state.T + inputs[samples] @ state_input.T
     return result
@@ -357,14 +360,15 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
 
     states = np.empty((n, 8))
     states[0] = x = np.asarray(initial, dtype=float)
+    rows_t = np.ascontiguousarray(table.state.T)
     pattern = table.values(x, u[0]) > 0
-    k, block, valid_from = 0, FIRST_BLOCK, 0.0  # x: the state at sample k on the regime's path, which holds from valid_from of step k
+    law = regime(pattern)
+    k, block, valid_from = 0, FIRST_BLOCK, 0.0  # x: the state at sample k on law's path, which holds from valid_from of step k
     switched_at, switches = -1, 0
     while k < n - 1:
-        law = regime(pattern)
         m = min(block, n - 1 - k)
         ahead = law.ahead(x, inputs, k, m)  # samples k+1 .. k+m, if the regime holds
-        ahead_values = ahead @ table.state.T + levels[k + 1:k + m + 1]
+        ahead_values = ahead @ rows_t + levels[k + 1:k + m + 1]
         flipped = ((ahead_values > 0) != pattern).any(axis=1)
         stay = int(flipped.argmax())
         if not flipped[stay]:
@@ -376,15 +380,15 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
             x, k, valid_from = ahead[stay - 1], k + stay, 0.0
             start_values = ahead_values[stay - 1]
         else:
-            start_values = table.state @ x + levels[k]  # of the (virtual) start
+            start_values = x @ rows_t + levels[k]  # of the (virtual) start
         switches = switches + 1 if switched_at == k else 1
-        switched_at = k
+        switched_at, block = k, FIRST_BLOCK
         if switches > MAX_SWITCHES_PER_STEP:  # chattering: finish the step in this regime, carry on in the one at its end
-            states[k + 1] = x = ahead[0]
-            pattern, k, valid_from = ahead_values[0] > 0, k + 1, 0.0
-            continue
-        x, pattern, valid_from = _switch(law, regime, inputs, slopes, k, x, start_values, ahead[stay], ahead_values[stay], pattern, valid_from)
-        block = FIRST_BLOCK
+            states[k + 1] = x = ahead[stay]
+            pattern, k, valid_from = ahead_values[stay] > 0, k + 1, 0.0
+        else:
+            x, pattern, valid_from = _switch(law, regime, inputs, slopes, k, x, start_values, ahead[stay], ahead_values[stay], pattern, valid_from)
+        law = regime(pattern)
     return states
 
 
@@ -442,5 +446,4 @@ def _switch(law: Regime, regime, inputs, slopes, k: int, x0, values0, x1, values
     for i, t in zip(rows, roots):
         if t - first <= SIMULTANEOUS:  # values that cross together (a semi-active law's rows all vanish with the rate)
             pattern[i] = not pattern[i]
-    crossing = law.part(x0, inputs, k, 0.0, first)
-    return regime(pattern).part(crossing, inputs, k, first, 0.0), pattern, first
+    return law.virtual_start(regime(pattern), x0, inputs, k, first), pattern, first

@@ -8,8 +8,9 @@ forces), solved exactly in two ways:
 * **whole steps** from sample ``k``: ``x_{k+j} = Phi^j x_k + sum_{i<j} Phi^(j-1-i) w_{k+i}``,
   where ``x_{k+1} = Phi x_k + w_k`` is the exact first-order-hold step
   (:func:`vdm.discrete.discretise_foh`, in the modes of ``A``). The powers of ``Phi`` and the
-  block Toeplitz matrix of the sum are kept per regime, so a block of up to
-  :data:`MAX_BLOCK` steps costs two matrix-vector products;
+  matrix that takes a block's road samples to its states (the sum, a block Toeplitz product)
+  are kept per regime, so a block of up to :data:`MAX_BLOCK` steps costs two matrix-vector
+  products;
 * **part of a step**, between any two fractions of it, forwards or backwards in time:
   the modal first-order hold (``z = V^-1 x``; :func:`vdm.discrete.foh_gains`), for switches.
 """
@@ -26,7 +27,7 @@ from .model import MODAL_CONDITION_LIMIT
 __all__ = ["Regime", "hermite_root", "MAX_BLOCK"]
 
 MAX_BLOCK = 16
-"""Most steps propagated at once (the powers ``Phi^1 .. Phi^MAX_BLOCK`` and a (8 MAX_BLOCK)^2 matrix are kept per regime)."""
+"""Most steps propagated at once (per regime: ``Phi^1 .. Phi^MAX_BLOCK`` and the (8 J, 3 (J + 1)) input matrix, J = MAX_BLOCK)."""
 
 _INPUT_LAG = np.clip(np.subtract.outer(np.arange(MAX_BLOCK) + 1, np.arange(MAX_BLOCK + 1)), 0, MAX_BLOCK)
 """For row block j (sample k+j+1) and input l (u_{k+l}): the index j + 1 - l into ``lags`` (0: only F2, the input at the step's end)."""
@@ -95,6 +96,7 @@ class Regime:
         blocks[:, 0] = with_first[:MAX_BLOCK]
         self.response = blocks.transpose(0, 2, 1, 3).reshape(8 * MAX_BLOCK, 3 * (MAX_BLOCK + 1))
         self._blocks: dict = {}
+        self._pairs: dict = {}
 
     def ahead(self, x: np.ndarray, inputs: np.ndarray, k: int, steps: int) -> np.ndarray:
         """States (steps, 8) at samples ``k + 1 .. k + steps`` from state ``x`` at sample ``k`` (steps <= MAX_BLOCK)."""
@@ -128,6 +130,29 @@ class Regime:
         modal = self.inverse @ x
         z = modal + exponent * (modal + drive + start * change) - h * per_step
         return (self.vectors @ z).real
+
+    def virtual_start(self, new: "Regime", x: np.ndarray, inputs: np.ndarray, k: int, fraction: float) -> np.ndarray:
+        """From state ``x`` at the start of step ``k``, this regime's path to ``fraction`` of the step, then back to its start in ``new``.
+
+        The same as ``new.part(self.part(x, inputs, k, 0, fraction), inputs, k, fraction, 0)`` (see
+        :meth:`part`), fused for the common case of two modal regimes: the modal state of the
+        crossing in ``new``'s modes is ``V_new^-1 V_self z`` (the product kept per pair of regimes),
+        and both exponentials are taken at once.
+        """
+        if not (self.modal and new.modal):
+            return new.part(self.part(x, inputs, k, 0.0, fraction), inputs, k, fraction, 0.0)
+        pair = self._pairs.get(id(new))
+        if pair is None or pair[0] is not new:
+            pair = self._pairs[id(new)] = (new, new.inverse @ self.vectors, np.concatenate([self.eigenvalues, -new.eigenvalues]),
+                                           np.vstack([self.part_terms, new.part_terms]))
+        _, change_of_basis, eigenvalues, part_terms = pair
+        h = fraction * self.dt
+        exponent = np.expm1(eigenvalues * h)  # e^{lambda h} - 1 for this regime forwards, then for the new one backwards
+        terms = part_terms @ inputs[k:k + 2].ravel()
+        modal = self.inverse @ x
+        crossing = change_of_basis @ (modal + exponent[:8] * (modal + terms[:8]) - h * terms[16:24])
+        start = crossing + exponent[8:] * (crossing + terms[24:32] + fraction * terms[32:40]) + h * terms[40:]
+        return (new.vectors @ start).real
 
     def step_rates(self, states: np.ndarray, inputs: np.ndarray) -> np.ndarray:
         """Rates of all switching values per step (``dt`` times their time rates) at ``states`` (m, 8) with ``inputs`` (m, 3).
