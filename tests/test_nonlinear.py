@@ -206,3 +206,19 @@ def test_hermite_root_is_exact_on_a_cubic_and_finds_the_crossing_back_after_a_sw
     for after in (0.3, 0.3 - 1e-13, 0.3 + 1e-13):
         assert hermite_root(value(0.0), rate(0.0), value(1.0), rate(1.0), after=after) == pytest.approx(0.8, abs=1e-12)
     assert hermite_root(0.0, 1.0, 1.0, 1.0) == 0.0  # on the surface at the start and leaving it: at once
+
+
+def test_a_jump_with_both_axles_in_the_air_equals_the_adaptive_integration():
+    """A 150 mm bump at 90 km/h throws the car: both tyres leave the road (a free body, whose regime has zero
+    eigenvalues and is solved by the matrix exponential, not in modes), stops in contact on landing."""
+    car = with_axles(PAPER, tire_lift_off=True, bump_stop=vdm.Stop(0.04, 2e5), rebound_stop=vdm.Stop(0.06, 1e5))
+    road, speed, dt, steps = roads.bump(0.15, 0.4, 3.0), 25.0, 0.002, 1000
+    distance = speed * dt * np.arange(steps)
+    u = np.column_stack([road(distance), road(distance - PAPER.wheelbase)])
+    mats = matrices(car)
+    initial = np.concatenate([np.linalg.solve(mats.stiffness, mats.input_stiffness @ u[0]), np.zeros(4)])
+    states = integrate(car, u, dt, initial)
+    regimes = vdm.nonlinear.regimes_of(car, states, u)
+    assert any(front[2] == 0 and rear[2] == 0 for front, rear in regimes)  # both in the air at once
+    reference = _adaptive_reference(car, u, dt, initial)
+    np.testing.assert_array_less(np.max(np.abs(states - reference), axis=0), 1e-6 * np.max(np.abs(reference), axis=0))
