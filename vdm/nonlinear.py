@@ -394,6 +394,9 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
 
 _REGIMES: dict = {}
 
+REGIMES_KEPT = 64
+"""Regimes kept between rides (about 0.1 MB each: a car meets 10 to 40; the cache is emptied when full)."""
+
 
 def _regime(vehicle: Vehicle, controller, table: _SwitchTable, pattern: np.ndarray, dt: float) -> Regime:
     """The regime of sign pattern ``pattern``, kept per car (by identity, as :func:`_car` keeps the laws), controller and step.
@@ -411,7 +414,7 @@ def _regime(vehicle: Vehicle, controller, table: _SwitchTable, pattern: np.ndarr
     cache_key = (id(vehicle), controller_key, dt, key)
     cached = _REGIMES.get(cache_key)
     if cached is None or cached[0] is not vehicle or (controller_key != controller and cached[1] is not controller):
-        if len(_REGIMES) >= 512:
+        if len(_REGIMES) >= REGIMES_KEPT:
             _REGIMES.clear()
         cached = _REGIMES[cache_key] = (vehicle, controller, Regime(*_affine_system(vehicle, key, controller), dt, table.state))
     return cached[2]

@@ -101,9 +101,10 @@ class Regime:
     def ahead(self, x: np.ndarray, inputs: np.ndarray, k: int, steps: int) -> np.ndarray:
         """States (steps, 8) at samples ``k + 1 .. k + steps`` from state ``x`` at sample ``k`` (steps <= MAX_BLOCK)."""
         matrices = self._blocks.get(steps)
-        if matrices is None:  # contiguous copies: a product with a slice would copy it every time
+        if matrices is None:  # contiguous copies of the shorter blocks: a product with a slice would copy it every time
             size = 8 * steps
-            matrices = self._blocks[steps] = (self.powers[:size].copy(), self.response[:size, :3 * (steps + 1)].copy())
+            matrices = self._blocks[steps] = (self.powers, self.response) if steps == MAX_BLOCK else \
+                (self.powers[:size].copy(), self.response[:size, :3 * (steps + 1)].copy())
         return (matrices[0] @ x + matrices[1] @ inputs[k:k + steps + 1].ravel()).reshape(steps, 8)
 
     def part(self, x: np.ndarray, inputs: np.ndarray, k: int, start: float, end: float) -> np.ndarray:
