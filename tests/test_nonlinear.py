@@ -143,6 +143,14 @@ def test_time_measures_count_the_lift_off_and_the_stop():
     assert measures.front.peak_travel == pytest.approx(np.max(np.abs(ride_over.get("front_suspension_deflection"))))
 
 
+def _road_and_rest(car, road, speed, dt, steps):
+    """Road heights under the front and rear tyre (steps, 2) [m] every ``dt``, and the car at rest in equilibrium on the first."""
+    distance = speed * dt * np.arange(steps)
+    u = np.column_stack([road(distance), road(distance - car.wheelbase)])
+    mats = matrices(car)
+    return u, np.concatenate([np.linalg.solve(mats.stiffness, mats.input_stiffness @ u[0]), np.zeros(4)])
+
+
 def _adaptive_reference(car, u, dt, initial, controller=None):
     """The same piecewise-affine car integrated independently: scipy's DOP853 (rtol 1e-11) on x' = A(regime) x + B [u(t), 1].
 
@@ -179,11 +187,7 @@ def test_switching_rides_equal_an_independent_adaptive_integration(controlled):
                                                damping_rebound=3 * PAPER.front.damping, tire_lift_off=True)
     controller = active.skyhook(2000.0, semi_active=True, c_min=100.0, c_max=3000.0) if controlled else None
     road, speed, dt = (roads.gillespie(), 20.0, 0.005) if controlled else (roads.pothole(0.06, 0.6, 5.0), 15.0, 0.004)
-    steps = 300
-    distance = speed * dt * np.arange(steps)
-    u = np.column_stack([road(distance), road(distance - PAPER.wheelbase)])
-    mats = matrices(car)
-    initial = np.concatenate([np.linalg.solve(mats.stiffness, mats.input_stiffness @ u[0]), np.zeros(4)])
+    u, initial = _road_and_rest(car, road, speed, dt, 300)
     states = integrate(car, u, dt, initial, controller)
     reference = _adaptive_reference(car, u, dt, initial, controller)
     values = vdm.nonlinear._switches(car, controller).values(states, u) > 0
@@ -212,11 +216,8 @@ def test_a_jump_with_both_axles_in_the_air_equals_the_adaptive_integration():
     """A 150 mm bump at 90 km/h throws the car: both tyres leave the road (a free body, whose regime has zero
     eigenvalues and is solved by the matrix exponential, not in modes), stops in contact on landing."""
     car = with_axles(PAPER, tire_lift_off=True, bump_stop=vdm.Stop(0.04, 2e5), rebound_stop=vdm.Stop(0.06, 1e5))
-    road, speed, dt, steps = roads.bump(0.15, 0.4, 3.0), 25.0, 0.002, 1000
-    distance = speed * dt * np.arange(steps)
-    u = np.column_stack([road(distance), road(distance - PAPER.wheelbase)])
-    mats = matrices(car)
-    initial = np.concatenate([np.linalg.solve(mats.stiffness, mats.input_stiffness @ u[0]), np.zeros(4)])
+    dt = 0.002
+    u, initial = _road_and_rest(car, roads.bump(0.15, 0.4, 3.0), 25.0, dt, 1000)
     states = integrate(car, u, dt, initial)
     regimes = vdm.nonlinear.regimes_of(car, states, u)
     assert any(front[2] == 0 and rear[2] == 0 for front, rear in regimes)  # both in the air at once

@@ -113,14 +113,14 @@ class Controller:
         need energy, ``c* <= 0``), 2 at c_max; 0 when active. saturated: 1 above ``max_force``, -1 below
         ``-max_force``, else 0.
         """
-        key, i = [], 0
+        key, i, has_max = [], 0, math.isfinite(self.c_max)
         for _ in range(2):
             branch = 0
             if self.semi_active:
                 rate_positive, above_min = positive[i], positive[i + 1]
-                above_max = math.isfinite(self.c_max) and positive[i + 2]
-                i += 3 if math.isfinite(self.c_max) else 2
-                if math.isfinite(self.c_max) and above_max == rate_positive:
+                above_max = has_max and positive[i + 2]
+                i += 3 if has_max else 2
+                if has_max and above_max == rate_positive:
                     branch = 2
                 elif above_min == rate_positive:
                     branch = 0

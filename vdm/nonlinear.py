@@ -287,7 +287,7 @@ def regimes_of(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controll
     positive = table.values(states, roads) > 0  # (n, s)
     codes = positive @ (1 << np.arange(positive.shape[1], dtype=np.int64))
     groups: dict = {}
-    distinct, first, inverse = np.unique(codes, return_index=True, return_inverse=True)
+    _, first, inverse = np.unique(codes, return_index=True, return_inverse=True)
     for p, sample in enumerate(first):
         samples = np.flatnonzero(inverse == p)
         key = _key(vehicle, controller, table, positive[sample])
@@ -342,7 +342,7 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     and the new regime carries on from a *virtual start*: the state at the step's start
     from which the new regime passes through the state at the crossing (the old regime's
     exact one there, propagated back in the new regime). The next block is then taken
-    from that start, so a switch costs two part steps and no more.
+    from that start, so a switch costs two part steps (one fused call) and no more.
     """
     table = _switches(vehicle, controller)
     n = u.shape[0]
@@ -408,12 +408,12 @@ def _regime(vehicle: Vehicle, controller, table: _SwitchTable, pattern: np.ndarr
     key = _key(vehicle, controller, table, pattern)
     try:
         hash(controller)
-        controller_key = controller
+        by_value = True
     except TypeError:
-        controller_key = id(controller)
-    cache_key = (id(vehicle), controller_key, dt, key)
+        by_value = False
+    cache_key = (id(vehicle), controller if by_value else id(controller), dt, key)
     cached = _REGIMES.get(cache_key)
-    if cached is None or cached[0] is not vehicle or (controller_key != controller and cached[1] is not controller):
+    if cached is None or cached[0] is not vehicle or (not by_value and cached[1] is not controller):
         if len(_REGIMES) >= REGIMES_KEPT:
             _REGIMES.clear()
         cached = _REGIMES[cache_key] = (vehicle, controller, Regime(*_affine_system(vehicle, key, controller), dt, table.state))

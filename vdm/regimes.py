@@ -124,12 +124,7 @@ class Regime:
             transition, g1, g2 = discretise_foh(self.state, self.state_input, h)
             change = inputs[k + 1] - inputs[k]
             return transition @ x + g1 @ (inputs[k] + start * change) + g2 @ ((end - start) * change)
-        # z(h) = (1 + e) z + e [d_k + start c_k + c_k / (lambda dt)] / lambda - h c_k / (lambda dt),  e = e^{lambda h} - 1
-        terms = self.part_terms @ inputs[k:k + 2].ravel()
-        drive, change, per_step = terms[:8], terms[8:16], terms[16:]
-        exponent = np.expm1(self.eigenvalues * h)
-        modal = self.inverse @ x
-        z = modal + exponent * (modal + drive + start * change) - h * per_step
+        z = _modal_part(self.inverse @ x, np.expm1(self.eigenvalues * h), self.part_terms @ inputs[k:k + 2].ravel(), start, h)
         return (self.vectors @ z).real
 
     def virtual_start(self, new: "Regime", x: np.ndarray, inputs: np.ndarray, k: int, fraction: float) -> np.ndarray:
@@ -150,10 +145,8 @@ class Regime:
         h = fraction * self.dt
         exponent = np.expm1(eigenvalues * h)  # e^{lambda h} - 1 for this regime forwards, then for the new one backwards
         terms = part_terms @ inputs[k:k + 2].ravel()
-        modal = self.inverse @ x
-        crossing = change_of_basis @ (modal + exponent[:8] * (modal + terms[:8]) - h * terms[16:24])
-        start = crossing + exponent[8:] * (crossing + terms[24:32] + fraction * terms[32:40]) + h * terms[40:]
-        return (new.vectors @ start).real
+        crossing = change_of_basis @ _modal_part(self.inverse @ x, exponent[:8], terms[:24], 0.0, h)
+        return (new.vectors @ _modal_part(crossing, exponent[8:], terms[24:], fraction, -h)).real
 
     def step_rates(self, states: np.ndarray, inputs: np.ndarray) -> np.ndarray:
         """Rates of all switching values per step (``dt`` times their time rates) at ``states`` (m, 8) with ``inputs`` (m, 3).
@@ -161,6 +154,16 @@ class Regime:
         Without the road part's own change over the step, which the caller adds.
         """
         return states @ self.step_rate_rows.T + inputs @ self.step_rate_inputs.T
+
+
+def _modal_part(modal: np.ndarray, exponent: np.ndarray, terms: np.ndarray, start: float, h: float) -> np.ndarray:
+    """Modal state after a part step of ``h`` [s] from fraction ``start`` (:meth:`Regime.part`): one copy of the formula.
+
+    ``z(h) = (1 + e) z + e [d_k + start c_k + c_k / (lambda dt)] / lambda - h c_k / (lambda dt)`` with
+    ``e = e^{lambda h} - 1`` (``exponent``) and ``terms`` the regime's ``part_terms`` times the step's
+    inputs: ``D = (d_k + c_k / (lambda dt)) / lambda``, ``C = c_k / lambda``, ``P = c_k / (lambda dt)``.
+    """
+    return modal + exponent * (modal + terms[:8] + start * terms[8:16]) - h * terms[16:24]
 
 
 def hermite_root(at_start: float, rate_start: float, at_end: float, rate_end: float, after: float = 0.0) -> float:
