@@ -46,7 +46,9 @@ FIRST_Y = """(name) => {
     const gd = [...document.querySelectorAll('.js-plotly-plot')].filter(e => e.offsetParent !== null)[0];
     if (!gd || !gd.data || !gd.data.length || !gd.data[0].y) return null;
     if (name && !(gd.data[0].name || '').startsWith(name)) return null;
-    return Array.from(gd.data[0].y).slice(0, 50);
+    // plotly's decoded copy: gd.data keeps a numpy array as its base64 spec, which Array.from reads as []
+    const full = gd._fullData && gd._fullData[0];
+    return Array.from(full && full.y ? full.y : gd.data[0].y).slice(0, 50);
 }"""
 
 
@@ -84,15 +86,22 @@ def test_changing_speed_changes_the_plotted_data(page):
     assert trace_y(page, "y_v body") != before
 
 
+FRAMES_READY = """() => {
+    const gd = [...document.querySelectorAll('.js-plotly-plot')].filter(e => e.offsetParent !== null)[0];
+    return !!(gd && gd._transitionData && gd._transitionData._frames && gd._transitionData._frames.length > 1);
+}"""
+
+
 def test_animation_play_changes_frames(page):
     open_tab(page, "Animation")
     visible_plots(page).first.wait_for(timeout=60_000)
-    page.wait_for_timeout(1000)
+    # Plotly adds the frames after the first draw; Play pressed before that has nothing to play
+    page.wait_for_function(FRAMES_READY, timeout=60_000)
     first = trace_y(page)
+    assert len(first) == 50, first  # the road under the car, decoded
     page.locator(".js-plotly-plot:visible .updatemenu-button", has_text="Play").first.click()
-    page.wait_for_timeout(1500)
-    later = trace_y(page)
-    assert later != first
+    page.wait_for_function(f"(first) => JSON.stringify(({FIRST_Y})('')) !== JSON.stringify(first)", arg=first, timeout=15_000)
+    assert trace_y(page) != first
 
 
 def test_invalid_value_shows_the_message_in_the_page(page):
