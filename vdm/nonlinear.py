@@ -345,50 +345,48 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     from that start, so a switch costs two part steps (one fused call) and no more.
     """
     table = _switches(vehicle, controller)
-    n = u.shape[0]
+    n, count = u.shape[0], table.constant.size
     inputs = np.column_stack([u, np.ones(n)])
-    levels = u @ table.road.T + table.constant  # (n, s): the road's and the constants' part of each switching value
     slopes = np.diff(u, axis=0) @ table.road.T  # (n - 1, s): the road part's change over each step
     regimes: dict = {}
 
-    def regime(pattern: np.ndarray) -> Regime:
-        code = pattern.tobytes()
-        found = regimes.get(code)
+    def regime(pattern: tuple) -> tuple[Regime, np.ndarray]:
+        """The regime of a sign pattern (a tuple), and the pattern as an array (to test whole blocks against)."""
+        found = regimes.get(pattern)
         if found is None:
-            found = regimes[code] = _regime(vehicle, controller, table, pattern, dt)
+            signs = np.array(pattern, dtype=bool)
+            found = regimes[pattern] = (_regime(vehicle, controller, table, signs, dt), signs)
         return found
 
     states = np.empty((n, 8))
     states[0] = x = np.asarray(initial, dtype=float)
-    rows_t = np.ascontiguousarray(table.state.T)
-    pattern = table.values(x, u[0]) > 0
-    law = regime(pattern)
+    pattern = tuple((table.values(x, u[0]) > 0).tolist())
+    law, signs = regime(pattern)
+    values = slice(8, 8 + count)  # the columns of a block's switching values (then their rates)
     k, block, valid_from = 0, FIRST_BLOCK, 0.0  # x: the state at sample k on law's path, which holds from valid_from of step k
     switched_at, switches = -1, 0
     while k < n - 1:
         m = min(block, n - 1 - k)
-        ahead = law.ahead(x, inputs, k, m)  # samples k+1 .. k+m, if the regime holds
-        ahead_values = ahead @ rows_t + levels[k + 1:k + m + 1]
-        flipped = ((ahead_values > 0) != pattern).any(axis=1)
-        stay = int(flipped.argmax())
-        if not flipped[stay]:
-            states[k + 1:k + m + 1] = ahead
-            x, k, valid_from, block = ahead[-1], k + m, 0.0, min(2 * block, MAX_BLOCK)
+        ahead = law.ahead(x, inputs, k, m)  # samples k .. k+m if the regime holds: states, switching values, their rates
+        flipped = (ahead[1:, values] > 0) != signs
+        first = int(flipped.argmax()) if count else 0  # the first sample (row-major) where a value has changed sign, if any
+        stay = first // count if count else 0
+        if not count or not flipped[stay, first % count]:  # (no switching values: an active car without a force limit)
+            states[k + 1:k + m + 1] = ahead[1:, :8]
+            x, k, valid_from, block = ahead[m, :8], k + m, 0.0, min(2 * block, MAX_BLOCK)
             continue
         if stay:
-            states[k + 1:k + stay + 1] = ahead[:stay]
-            x, k, valid_from = ahead[stay - 1], k + stay, 0.0
-            start_values = ahead_values[stay - 1]
-        else:
-            start_values = x @ rows_t + levels[k]  # of the (virtual) start
+            states[k + 1:k + stay + 1] = ahead[1:stay + 1, :8]
+            k, valid_from = k + stay, 0.0
         switches = switches + 1 if switched_at == k else 1
         switched_at, block = k, FIRST_BLOCK
         if switches > MAX_SWITCHES_PER_STEP:  # chattering: finish the step in this regime, carry on in the one at its end
-            states[k + 1] = x = ahead[stay]
-            pattern, k, valid_from = ahead_values[stay] > 0, k + 1, 0.0
+            states[k + 1] = x = ahead[stay + 1, :8]
+            k, valid_from = k + 1, 0.0
+            pattern = tuple((ahead[stay + 1, values] > 0).tolist())
         else:
-            x, pattern, valid_from = _switch(law, regime, inputs, slopes, k, x, start_values, ahead[stay], ahead_values[stay], pattern, valid_from)
-        law = regime(pattern)
+            x, pattern, valid_from = _switch(law, regime, inputs, slopes[k].tolist(), k, ahead[stay, :8], ahead[stay:stay + 2, 8:].tolist(), pattern, valid_from)
+        law, signs = regime(pattern)
     return states
 
 
@@ -416,7 +414,8 @@ def _regime(vehicle: Vehicle, controller, table: _SwitchTable, pattern: np.ndarr
     if cached is None or cached[0] is not vehicle or (not by_value and cached[1] is not controller):
         if len(_REGIMES) >= REGIMES_KEPT:
             _REGIMES.clear()
-        cached = _REGIMES[cache_key] = (vehicle, controller, Regime(*_affine_system(vehicle, key, controller), dt, table.state))
+        cached = _REGIMES[cache_key] = (vehicle, controller, Regime(*_affine_system(vehicle, key, controller), dt, table.state,
+                                                                        np.column_stack([table.road, table.constant])))
     return cached[2]
 
 
@@ -430,23 +429,26 @@ SIMULTANEOUS = 1e-9
 """Switching values whose crossings are this close (as fractions of a step) change the regime together."""
 
 
-def _switch(law: Regime, regime, inputs, slopes, k: int, x0, values0, x1, values1, pattern, valid_from: float):
+def _switch(law: Regime, regime, inputs, slopes: list, k: int, x0, ends: list, pattern: tuple, valid_from: float):
     """Locate the first crossing in step ``k`` after ``valid_from``; ``(virtual start, pattern, crossing)`` of the new regime.
 
-    ``x0``, ``x1``: the (virtual) start and the end of step ``k`` on the path of ``law``, the
-    regime of ``pattern``; ``values0``, ``values1`` their switching values. Each value that
-    changed sign is located on the cubic Hermite interpolant of its exact path over the step
-    (:func:`vdm.regimes.hermite_root`, from its values and rates at both ends), the earliest
-    wins; the old regime's exact state there is propagated back to the step's start in the
-    new regime (:meth:`vdm.regimes.Regime.part` with a negative length).
+    ``x0``: the (virtual) start of step ``k`` on the path of ``law``, the regime of ``pattern``;
+    ``ends``: the switching values and their step rates (without the road part's ``slopes``)
+    at the step's start and end (two lists, from :meth:`vdm.regimes.Regime.ahead`). Each
+    value that changed sign is located on the cubic Hermite interpolant of its exact path
+    over the step (:func:`vdm.regimes.hermite_root`), the earliest wins; the old regime's
+    exact state there is propagated back to the step's start in the new regime
+    (:meth:`vdm.regimes.Regime.virtual_start`). Python floats throughout: a few rows, where
+    numpy's calls would cost more than the arithmetic.
     """
-    rows = np.flatnonzero((values1 > 0) != pattern)
-    r0, r1 = (law.step_rates(np.array([x0, x1]), inputs[k:k + 2]) + slopes[k]).tolist()  # per unit fraction of the step
-    v0, v1 = values0.tolist(), values1.tolist()  # Python floats: faster scalar arithmetic than numpy's
-    roots = [hermite_root(v0[i], r0[i], v1[i], r1[i], after=valid_from) for i in rows]
-    first = min(roots)
-    pattern = pattern.copy()
-    for i, t in zip(rows, roots):
+    start, end = ends
+    count = len(pattern)
+    roots = [(hermite_root(start[i], start[count + i] + slopes[i], end[i], end[count + i] + slopes[i], after=valid_from), i)
+             for i, was in enumerate(pattern) if (end[i] > 0) != was]
+    first = min(roots)[0]
+    changed = list(pattern)
+    for t, i in roots:
         if t - first <= SIMULTANEOUS:  # values that cross together (a semi-active law's rows all vanish with the rate)
-            pattern[i] = not pattern[i]
-    return law.virtual_start(regime(pattern), x0, inputs, k, first), pattern, first
+            changed[i] = not changed[i]
+    pattern = tuple(changed)
+    return law.virtual_start(regime(pattern)[0], x0, inputs, k, first), pattern, first

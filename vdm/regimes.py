@@ -21,7 +21,7 @@ import math
 
 import numpy as np
 
-from .discrete import discretise_foh, foh_gains
+from .discrete import _G2_SERIES, discretise_foh, foh_gains
 from .model import MODAL_CONDITION_LIMIT
 
 __all__ = ["Regime", "hermite_root", "MAX_BLOCK"]
@@ -42,6 +42,13 @@ negligible unless an eigenvalue is nearly zero (a free body: both axles in the a
 """
 
 
+PART_MAP_TOLERANCE = 1e-14
+"""Largest scaled Chebyshev coefficient left out of a part-step map (relative to its largest; see :meth:`Regime.part_maps`)."""
+
+MAX_PART_MAP_DEGREE = 32
+"""Most Chebyshev terms of a part-step map; a regime whose maps need more is stepped by :meth:`Regime.part`."""
+
+
 class Regime:
     """One regime's exact solution over a ride's road samples.
 
@@ -51,18 +58,19 @@ class Regime:
         ``A`` (8, 8) [SI, 1/s and 1/s^2] and ``B`` (8, 3) of ``x' = A x + B [u, 1]``.
     dt : float
         The sample interval [s].
-    switch_rows : ndarray
-        (s, 8): the state part ``W`` of the ride's switching values ``s = W x + (road part)``;
-        their rates ``W A x + W B [u, 1]`` (without the road part's own rate) are kept for
-        :func:`hermite_root`.
+    switch_rows, switch_inputs : ndarray
+        (s, 8) and (s, 3): the ride's switching values ``s = W x + S [u, 1]``; they and their
+        rates ``W A x + W B [u, 1]`` (without the road part's own rate, ``S`` times the road's)
+        come with every block (:meth:`ahead`), for :func:`hermite_root`.
 
     The methods take the ride's inputs ``[u_front, u_rear, 1]`` (n, 3) [m]: nothing here depends
     on the road, so a regime is set up once per car, controller and step (:func:`vdm.nonlinear.integrate`
     keeps them, as :func:`vdm.model.matrices` keeps the linear car's).
     """
 
-    def __init__(self, state: np.ndarray, state_input: np.ndarray, dt: float, switch_rows: np.ndarray):
+    def __init__(self, state: np.ndarray, state_input: np.ndarray, dt: float, switch_rows: np.ndarray, switch_inputs: np.ndarray):
         self.state, self.state_input, self.dt = state, state_input, dt
+        self.switch_rows, self.switch_inputs = switch_rows, switch_inputs
         self.step_rate_rows, self.step_rate_inputs = dt * (switch_rows @ state), dt * (switch_rows @ state_input)
         eigenvalues, vectors = np.linalg.eig(state)
         inverse = np.linalg.inv(vectors)
@@ -97,15 +105,30 @@ class Regime:
         self.response = blocks.transpose(0, 2, 1, 3).reshape(8 * MAX_BLOCK, 3 * (MAX_BLOCK + 1))
         self._blocks: dict = {}
         self._pairs: dict = {}
+        self._maps = None
 
     def ahead(self, x: np.ndarray, inputs: np.ndarray, k: int, steps: int) -> np.ndarray:
-        """States (steps, 8) at samples ``k + 1 .. k + steps`` from state ``x`` at sample ``k`` (steps <= MAX_BLOCK)."""
-        matrices = self._blocks.get(steps)
-        if matrices is None:  # contiguous copies of the shorter blocks: a product with a slice would copy it every time
-            size = 8 * steps
-            matrices = self._blocks[steps] = (self.powers, self.response) if steps == MAX_BLOCK else \
-                (self.powers[:size].copy(), self.response[:size, :3 * (steps + 1)].copy())
-        return (matrices[0] @ x + matrices[1] @ inputs[k:k + steps + 1].ravel()).reshape(steps, 8)
+        """Samples ``k .. k + steps`` from state ``x`` at sample ``k`` (steps <= MAX_BLOCK), one product.
+
+        Returns (steps + 1, 8 + 2 s): per sample its state, its switching values ``W x + S [u, 1]``
+        and their step rates ``dt (W A x + W B [u, 1])`` (the caller adds the road part's change
+        over the step, ``S`` times the road's): the row of sample ``k`` is ``x`` itself, lifted.
+        """
+        matrix = self._blocks.get(steps)
+        if matrix is None:
+            matrix = self._blocks[steps] = self._block(steps)
+        return (matrix @ np.concatenate([x, inputs[k:k + steps + 1].ravel()])).reshape(steps + 1, -1)
+
+    def _block(self, steps: int) -> np.ndarray:
+        """The matrix of :meth:`ahead`: ((steps + 1) (8 + 2 s), 8 + 3 (steps + 1))."""
+        size, lift = 8 * steps, np.vstack([np.eye(8), self.switch_rows, self.step_rate_rows])
+        propagate = np.vstack([np.hstack([np.eye(8), np.zeros((8, 3 * (steps + 1)))]),  # sample k: x itself
+                               np.hstack([self.powers[:size], self.response[:size, :3 * (steps + 1)]])])
+        matrix = lift @ propagate.reshape(steps + 1, 8, -1)  # (steps + 1, 8 + 2 s, 8 + 3 (steps + 1))
+        own_input = np.vstack([np.zeros((8, 3)), self.switch_inputs, self.step_rate_inputs])
+        for j in range(steps + 1):  # the values' and rates' input parts, from the input at their own sample
+            matrix[j, :, 8 + 3 * j:8 + 3 * j + 3] += own_input
+        return matrix.reshape((steps + 1) * lift.shape[0], -1)
 
     def part(self, x: np.ndarray, inputs: np.ndarray, k: int, start: float, end: float) -> np.ndarray:
         """The state at fraction ``end`` of step ``k`` from state ``x`` at fraction ``start`` (both in [0, 1], either order).
@@ -130,30 +153,71 @@ class Regime:
     def virtual_start(self, new: "Regime", x: np.ndarray, inputs: np.ndarray, k: int, fraction: float) -> np.ndarray:
         """From state ``x`` at the start of step ``k``, this regime's path to ``fraction`` of the step, then back to its start in ``new``.
 
-        The same as ``new.part(self.part(x, inputs, k, 0, fraction), inputs, k, fraction, 0)`` (see
-        :meth:`part`), fused for the common case of two modal regimes: the modal state of the
-        crossing in ``new``'s modes is ``V_new^-1 V_self z`` (the product kept per pair of regimes),
-        and both exponentials are taken at once.
+        The same as ``new.part(self.part(x, inputs, k, 0, fraction), inputs, k, fraction, 0)``.
+        Where both regimes have polynomial part maps (:meth:`part_maps`), their composition,
+        a polynomial of the sum of their degrees, is kept per pair of regimes (interpolated
+        at that many Chebyshev points, so exactly): a switch is then one product and one sum.
         """
-        if not (self.modal and new.modal):
-            return new.part(self.part(x, inputs, k, 0.0, fraction), inputs, k, fraction, 0.0)
         pair = self._pairs.get(id(new))
         if pair is None or pair[0] is not new:
-            pair = self._pairs[id(new)] = (new, new.inverse @ self.vectors, np.concatenate([self.eigenvalues, -new.eigenvalues]),
-                                           np.vstack([self.part_terms, new.part_terms]))
-        _, change_of_basis, eigenvalues, part_terms = pair
-        h = fraction * self.dt
-        exponent = np.expm1(eigenvalues * h)  # e^{lambda h} - 1 for this regime forwards, then for the new one backwards
-        terms = part_terms @ inputs[k:k + 2].ravel()
-        crossing = change_of_basis @ _modal_part(self.inverse @ x, exponent[:8], terms[:24], 0.0, h)
-        return (new.vectors @ _modal_part(crossing, exponent[8:], terms[24:], fraction, -h)).real
+            pair = self._pairs[id(new)] = (new, _composed(self.part_maps(), new.part_maps()))
+        composed = pair[1]
+        if composed is None:  # a map that needs too many terms (a very stiff stop): exact, in two part steps
+            return new.part(self.part(x, inputs, k, 0.0, fraction), inputs, k, fraction, 0.0)
+        degrees, stack = composed
+        chebyshev = np.cos(degrees * math.acos(min(1.0, max(-1.0, 2.0 * fraction - 1.0))))  # T_j(2 f - 1)
+        return chebyshev @ (stack @ np.concatenate([x, inputs[k:k + 2].ravel()])).reshape(degrees.size, 8)
 
-    def step_rates(self, states: np.ndarray, inputs: np.ndarray) -> np.ndarray:
-        """Rates of all switching values per step (``dt`` times their time rates) at ``states`` (m, 8) with ``inputs`` (m, 3).
+    def part_map(self, start: np.ndarray, end: np.ndarray) -> np.ndarray:
+        """The part step's matrices (m, 8, 14) from ``start`` to ``end`` (fractions of a step, arrays (m,)).
 
-        Without the road part's own change over the step, which the caller adds.
+        ``x(end) = M [x(start), u_k, u_{k+1}]`` (``u = [u_front, u_rear, 1]``), the step's input linear
+        from ``u_k`` to ``u_{k+1}``: with ``(Phi, G1, G2)`` the first-order hold over ``h = (end - start) dt``
+        (:func:`vdm.discrete.discretise_foh`; in the modes, :func:`vdm.discrete.foh_gains`) and the
+        input ``u(start) = (1 - start) u_k + start u_{k+1}`` changing by ``(end - start) (u_{k+1} - u_k)``::
+
+            M = [Phi,  (1 - start) G1 - (end - start) G2,  start G1 + (end - start) G2]
         """
-        return states @ self.step_rate_rows.T + inputs @ self.step_rate_inputs.T
+        start, end = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
+        h = (end - start) * self.dt
+        if self.modal:
+            mu, g1, g2 = _foh_gains_grid(self.eigenvalues, h)
+            drive = self.inverse @ self.state_input
+            vectors = self.vectors[None]
+            transition = ((vectors * mu[:, None, :]) @ self.inverse).real
+            first = ((vectors * g1[:, None, :]) @ drive).real
+            ramp = ((vectors * g2[:, None, :]) @ drive).real
+        else:
+            transition, first, ramp = (np.stack(m) for m in zip(*(discretise_foh(self.state, self.state_input, step) for step in h)))
+        s, c = start[:, None, None], (end - start)[:, None, None]
+        return np.concatenate([transition, (1 - s) * first - c * ramp, s * first + c * ramp], axis=2)
+
+    def part_maps(self):
+        """``(terms, forward, backward)``: the part steps from the step's start to fraction ``f``, and back, as polynomials in ``f``.
+
+        Each map (:meth:`part_map`, ``f`` in [0, 1]) is interpolated at the Chebyshev points of
+        ``f``: ``M(f) = sum_j c_j T_j(2 f - 1)``, the coefficients ``c_j`` (terms, 8, 14). The matrices are entire functions of ``f``
+        (``e^{lambda f dt}``, ``|lambda dt|`` about 0.5 at the default step), so their
+        coefficients fall faster than geometrically; the number of terms is raised from 12 by 4
+        until the last two are below :data:`PART_MAP_TOLERANCE` of the largest (with the
+        velocities scaled by ``dt`` to metres). ``None`` if that needs more than
+        :data:`MAX_PART_MAP_DEGREE` terms (a very stiff stop): :meth:`part` is exact.
+        """
+        if self._maps is None:
+            self._maps = (None,)
+            scale = np.r_[np.ones(4), np.full(4, self.dt)]  # rows: velocities in metres per step
+            scale = scale[:, None] / np.r_[scale, np.ones(6)][None, :]  # columns: per metre of the state's, per unit input
+            terms = 12
+            while terms <= MAX_PART_MAP_DEGREE:
+                nodes, fit = _chebyshev_fit(terms)
+                maps = [np.tensordot(fit, self.part_map(0.0 * nodes, nodes), axes=(1, 0)),
+                        np.tensordot(fit, self.part_map(nodes, 0.0 * nodes), axes=(1, 0))]
+                tail = max(np.abs(m[-2:] * scale).max() / np.abs(m * scale).max() for m in maps)
+                if tail < PART_MAP_TOLERANCE:
+                    self._maps = (terms, *maps)
+                    break
+                terms += 4
+        return self._maps if len(self._maps) == 3 else None
 
 
 def _modal_part(modal: np.ndarray, exponent: np.ndarray, terms: np.ndarray, start: float, h: float) -> np.ndarray:
@@ -220,3 +284,43 @@ def _smallest_quadratic_root(a: float, b: float, c: float, limit: float) -> floa
             roots = [q / a] + ([c / q] if q != 0.0 else [])
     inside = [s for s in roots if 0.0 < s <= limit]
     return min(inside) if inside else limit
+
+
+def _chebyshev_fit(terms: int):
+    """Chebyshev points of the first kind on [0, 1] (as fractions ``f``) and the matrix from values there to coefficients."""
+    angles = np.pi * (np.arange(terms) + 0.5) / terms
+    fit = np.cos(np.outer(np.arange(terms), angles)) * (2.0 / terms)
+    fit[0] /= 2.0
+    return (1.0 + np.cos(angles)) / 2.0, fit
+
+
+def _composed(maps, new_maps):
+    """``(degrees, stack)``: the backward map of ``new_maps`` after the forward map of ``maps`` (:meth:`Regime.part_maps`).
+
+    ``x_virtual(f) = B(f) [F(f) [x, u_k, u_{k+1}], u_k, u_{k+1}] = sum_j T_j(2 f - 1) C_j [x, u_k, u_{k+1}]``,
+    ``stack`` the ``C_j`` (terms, 8, 14) as (8 terms, 14); ``None`` if either map is missing.
+    """
+    if maps is None or new_maps is None:
+        return None
+    terms = maps[0] + new_maps[0] - 1  # a product of polynomials of degrees a - 1 and b - 1
+    nodes, fit = _chebyshev_fit(terms)
+    at_nodes = lambda coefficients: np.tensordot(np.cos(np.outer(np.arccos(2.0 * nodes - 1.0), np.arange(coefficients.shape[0]))), coefficients, axes=(1, 0))  # noqa: E731
+    forward, backward = at_nodes(maps[1]), at_nodes(new_maps[2])
+    composed = backward[:, :, :8] @ forward
+    composed[:, :, 8:] += backward[:, :, 8:]
+    return np.arange(terms, dtype=float), np.ascontiguousarray(np.tensordot(fit, composed, axes=(1, 0)).reshape(terms * 8, 14))
+
+
+def _foh_gains_grid(eigenvalues: np.ndarray, steps: np.ndarray):
+    """:func:`vdm.discrete.foh_gains` for many steps at once: ``(mu, g1, g2)``, each (m, 8), for ``steps`` (m,) [s]."""
+    h = np.asarray(steps, dtype=float)[:, None] * np.ones(eigenvalues.shape)
+    x = eigenvalues[None, :] * h
+    e = np.expm1(x)
+    small = np.abs(x) < 1e-2  # the series where the subtraction would lose digits (as in foh_gains), and h = 0
+    safe = np.where(small, 1.0, x)
+    g1 = np.where(small, h * (1.0 + x / 2.0 + x * x / 6.0 + x ** 3 / 24.0 + x ** 4 / 120.0 + x ** 5 / 720.0), h * e / safe)
+    series = _G2_SERIES[0]
+    for coefficient in _G2_SERIES[1:]:
+        series = series * x + coefficient
+    g2 = np.where(small, h * series, h * (e - x) / (safe * safe))
+    return np.exp(x), g1, g2
