@@ -232,6 +232,19 @@ def _axle_rows(law: _AxleLaw, regime: tuple[int, int, int]):
     return suspension, offset, tyre_state, tyre_road, tyre_offset
 
 
+_AXLE_ROWS: dict = {}
+
+
+def _kept_axle_rows(law: _AxleLaw, regime: tuple[int, int, int]):
+    """:func:`_axle_rows`, kept per law (by identity: :func:`_car` keeps the laws) and regime, for the forces of every ride."""
+    cached = _AXLE_ROWS.get((id(law), regime))
+    if cached is None or cached[0] is not law:
+        if len(_AXLE_ROWS) >= 256:
+            _AXLE_ROWS.clear()
+        cached = _AXLE_ROWS[(id(law), regime)] = (law, _axle_rows(law, regime))
+    return cached[1]
+
+
 @dataclasses.dataclass(frozen=True)
 class AxleForces:
     """Forces of both axles at each sample [N, per axle]: suspension (spring + damper + stop), stop alone, tyre beyond static, actuator."""
@@ -307,7 +320,7 @@ def axle_forces(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, control
     for key, samples in (groups if groups is not None else regimes_of(vehicle, states, roads, controller)).items():
         x = states[samples]
         for side, (law, regime) in enumerate(zip(laws, key[:2])):
-            rows = _axle_rows(law, regime)
+            rows = _kept_axle_rows(law, regime)
             suspension[samples, side] = x @ rows[0] + rows[1]
             d, _ = _extension(law, x)
             if regime[1] == -1:
@@ -327,7 +340,7 @@ def rates(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=No
     result = np.empty_like(states)
     inputs = np.column_stack([roads, np.ones(states.shape[0])])
     for key, samples in (groups if groups is not None else regimes_of(vehicle, states, roads, controller)).items():
-        state, state_input = _affine_system(vehicle, key, controller)
+        state, state_input = _system(vehicle, key, controller)
         result[samples] = states[samples] @ state.T + inputs[samples] @ state_input.T
     return result
 
@@ -358,6 +371,9 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
             found = regimes[pattern] = (_regime(vehicle, controller, table, signs, dt), signs)
         return found
 
+    # A block from sample k multiplies [x_k, u_k, u_{k+1}, ..]: the inputs flat, with room for 8 numbers before
+    # each sample's; writing x_k there overwrites only earlier samples' inputs, which no later block needs
+    lifted = np.concatenate([np.zeros(8), inputs.ravel()])
     states = np.empty((n, 8))
     states[0] = x = np.asarray(initial, dtype=float)
     pattern = tuple((table.values(x, u[0]) > 0).tolist())
@@ -367,7 +383,8 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     switched_at, switches = -1, 0
     while k < n - 1:
         m = min(block, n - 1 - k)
-        ahead = law.ahead(x, inputs, k, m)  # samples k .. k+m if the regime holds: states, switching values, their rates
+        lifted[3 * k:3 * k + 8] = x
+        ahead = law.ahead(lifted[3 * k:3 * k + 11 + 3 * m])  # samples k .. k+m if the regime holds: states, switching values, their rates
         flipped = (ahead[1:, values] > 0) != signs
         first = int(flipped.argmax()) if count else 0  # the first sample (row-major) where a value has changed sign, if any
         stay = first // count if count else 0
@@ -385,7 +402,8 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
             k, valid_from = k + 1, 0.0
             pattern = tuple((ahead[stay + 1, values] > 0).tolist())
         else:
-            x, pattern, valid_from = _switch(law, regime, inputs, slopes[k].tolist(), k, ahead[stay, :8], ahead[stay:stay + 2, 8:].tolist(), pattern, valid_from)
+            lifted[3 * k:3 * k + 8] = ahead[stay, :8]
+            x, pattern, valid_from = _switch(law, regime, lifted[3 * k:3 * k + 14], slopes[k].tolist(), ahead[stay:stay + 2, 8:].tolist(), pattern, valid_from)
         law, signs = regime(pattern)
     return states
 
@@ -393,30 +411,53 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
 _REGIMES: dict = {}
 
 REGIMES_KEPT = 64
-"""Regimes kept between rides (about 0.1 MB each: a car meets 10 to 40; the cache is emptied when full)."""
+"""Regimes kept between rides (about 0.2 MB each: a car meets 10 to 40; the cache is emptied when full)."""
 
 
-def _regime(vehicle: Vehicle, controller, table: _SwitchTable, pattern: np.ndarray, dt: float) -> Regime:
-    """The regime of sign pattern ``pattern``, kept per car (by identity, as :func:`_car` keeps the laws), controller and step.
+def _kept(cache: dict, vehicle: Vehicle, controller, key, make):
+    """``make()``, kept in ``cache`` per car (by identity, as :func:`_car` keeps the laws), controller and ``key``.
 
-    Kept by the regime's key, not the pattern: the rows of a semi-active law give several
-    patterns for one regime. A controller is compared by value where it can be hashed
-    (skyhook and groundhook: a few numbers), else by identity (LQR holds arrays).
+    A controller is compared by value where it can be hashed (skyhook and groundhook: a few
+    numbers), else by identity (LQR holds arrays). The entry holds the car and the controller,
+    so their ids cannot be reused while it is kept.
     """
-    key = _key(vehicle, controller, table, pattern)
     try:
         hash(controller)
         by_value = True
     except TypeError:
         by_value = False
-    cache_key = (id(vehicle), controller if by_value else id(controller), dt, key)
-    cached = _REGIMES.get(cache_key)
+    cache_key = (id(vehicle), controller if by_value else id(controller), key)
+    cached = cache.get(cache_key)
     if cached is None or cached[0] is not vehicle or (not by_value and cached[1] is not controller):
-        if len(_REGIMES) >= REGIMES_KEPT:
-            _REGIMES.clear()
-        cached = _REGIMES[cache_key] = (vehicle, controller, Regime(*_affine_system(vehicle, key, controller), dt, table.state,
-                                                                        np.column_stack([table.road, table.constant])))
+        if len(cache) >= REGIMES_KEPT:
+            cache.clear()
+        cached = cache[cache_key] = (vehicle, controller, make())
     return cached[2]
+
+
+def _regime(vehicle: Vehicle, controller, table: _SwitchTable, pattern: np.ndarray, dt: float) -> Regime:
+    """The regime of sign pattern ``pattern`` with step ``dt``, kept per car and controller (:func:`_kept`).
+
+    Kept by the regime's key, not the pattern: the rows of a semi-active law give several
+    patterns for one regime.
+    """
+    key = _key(vehicle, controller, table, pattern)
+    return _kept(_REGIMES, vehicle, controller, (dt, key), lambda: Regime(*_system(vehicle, key, controller), dt, table.state,
+                                                                             np.column_stack([table.road, table.constant])))
+
+
+_SYSTEMS: dict = {}
+
+
+def _system(vehicle: Vehicle, key: tuple, controller=None):
+    """:func:`_affine_system`, kept per car and controller (:func:`_kept`): a ride's rates and regimes need it again."""
+    def make():
+        system = _affine_system(vehicle, key, controller)
+        for matrix in system:
+            matrix.flags.writeable = False  # shared by every ride of this car
+        return system
+
+    return _kept(_SYSTEMS, vehicle, controller, key, make)
 
 
 FIRST_BLOCK = 8
@@ -429,10 +470,10 @@ SIMULTANEOUS = 1e-9
 """Switching values whose crossings are this close (as fractions of a step) change the regime together."""
 
 
-def _switch(law: Regime, regime, inputs, slopes: list, k: int, x0, ends: list, pattern: tuple, valid_from: float):
+def _switch(law: Regime, regime, lifted: np.ndarray, slopes: list, ends: list, pattern: tuple, valid_from: float):
     """Locate the first crossing in step ``k`` after ``valid_from``; ``(virtual start, pattern, crossing)`` of the new regime.
 
-    ``x0``: the (virtual) start of step ``k`` on the path of ``law``, the regime of ``pattern``;
+    ``lifted``: ``[x_k, u_k, u_{k+1}]``, ``x_k`` the (virtual) start of the step on the path of ``law``, the regime of ``pattern``;
     ``ends``: the switching values and their step rates (without the road part's ``slopes``)
     at the step's start and end (two lists, from :meth:`vdm.regimes.Regime.ahead`). Each
     value that changed sign is located on the cubic Hermite interpolant of its exact path
@@ -451,4 +492,4 @@ def _switch(law: Regime, regime, inputs, slopes: list, k: int, x0, ends: list, p
         if t - first <= SIMULTANEOUS:  # values that cross together (a semi-active law's rows all vanish with the rate)
             changed[i] = not changed[i]
     pattern = tuple(changed)
-    return law.virtual_start(regime(pattern)[0], x0, inputs, k, first), pattern, first
+    return law.virtual_start(regime(pattern)[0], lifted, first), pattern, first

@@ -107,17 +107,18 @@ class Regime:
         self._pairs: dict = {}
         self._maps = None
 
-    def ahead(self, x: np.ndarray, inputs: np.ndarray, k: int, steps: int) -> np.ndarray:
-        """Samples ``k .. k + steps`` from state ``x`` at sample ``k`` (steps <= MAX_BLOCK), one product.
+    def ahead(self, lifted: np.ndarray) -> np.ndarray:
+        """Samples ``k .. k + steps`` (steps <= MAX_BLOCK) from ``lifted = [x_k, u_k, .., u_{k+steps}]`` (8 + 3 (steps + 1)), one product.
 
         Returns (steps + 1, 8 + 2 s): per sample its state, its switching values ``W x + S [u, 1]``
         and their step rates ``dt (W A x + W B [u, 1])`` (the caller adds the road part's change
-        over the step, ``S`` times the road's): the row of sample ``k`` is ``x`` itself, lifted.
+        over the step, ``S`` times the road's): the row of sample ``k`` is ``x_k`` itself, lifted.
         """
+        steps = (lifted.size - 8) // 3 - 1
         matrix = self._blocks.get(steps)
         if matrix is None:
             matrix = self._blocks[steps] = self._block(steps)
-        return (matrix @ np.concatenate([x, inputs[k:k + steps + 1].ravel()])).reshape(steps + 1, -1)
+        return (matrix @ lifted).reshape(steps + 1, -1)
 
     def _block(self, steps: int) -> np.ndarray:
         """The matrix of :meth:`ahead`: ((steps + 1) (8 + 2 s), 8 + 3 (steps + 1))."""
@@ -150,8 +151,8 @@ class Regime:
         z = _modal_part(self.inverse @ x, np.expm1(self.eigenvalues * h), self.part_terms @ inputs[k:k + 2].ravel(), start, h)
         return (self.vectors @ z).real
 
-    def virtual_start(self, new: "Regime", x: np.ndarray, inputs: np.ndarray, k: int, fraction: float) -> np.ndarray:
-        """From state ``x`` at the start of step ``k``, this regime's path to ``fraction`` of the step, then back to its start in ``new``.
+    def virtual_start(self, new: "Regime", lifted: np.ndarray, fraction: float) -> np.ndarray:
+        """From ``lifted = [x, u_k, u_{k+1}]`` (14), this regime's path to ``fraction`` of step ``k``, then back to its start in ``new``.
 
         The same as ``new.part(self.part(x, inputs, k, 0, fraction), inputs, k, fraction, 0)``.
         Where both regimes have polynomial part maps (:meth:`part_maps`), their composition,
@@ -163,10 +164,11 @@ class Regime:
             pair = self._pairs[id(new)] = (new, _composed(self.part_maps(), new.part_maps()))
         composed = pair[1]
         if composed is None:  # a map that needs too many terms (a very stiff stop): exact, in two part steps
-            return new.part(self.part(x, inputs, k, 0.0, fraction), inputs, k, fraction, 0.0)
+            x, inputs = lifted[:8], lifted[8:].reshape(2, 3)
+            return new.part(self.part(x, inputs, 0, 0.0, fraction), inputs, 0, fraction, 0.0)
         degrees, stack = composed
-        chebyshev = np.cos(degrees * math.acos(min(1.0, max(-1.0, 2.0 * fraction - 1.0))))  # T_j(2 f - 1)
-        return chebyshev @ (stack @ np.concatenate([x, inputs[k:k + 2].ravel()])).reshape(degrees.size, 8)
+        chebyshev = np.cos(degrees * math.acos(2.0 * fraction - 1.0))  # T_j(2 f - 1), f in [0, 1]
+        return chebyshev @ (stack @ lifted).reshape(degrees.size, 8)
 
     def part_map(self, start: np.ndarray, end: np.ndarray) -> np.ndarray:
         """The part step's matrices (m, 8, 14) from ``start`` to ``end`` (fractions of a step, arrays (m,)).
