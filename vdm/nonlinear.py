@@ -63,7 +63,7 @@ from .parameters import Axle, Vehicle
 from .regimes import MAX_BLOCK, Regime, hermite_root
 from .statics import static_deflection
 
-__all__ = ["AxleForces", "regime_of", "regimes_of", "integrate", "axle_forces", "rates"]
+__all__ = ["AxleForces", "regime_of", "regimes_of", "integrate", "ride_outputs", "axle_forces", "rates"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -177,11 +177,6 @@ def _laws(vehicle: Vehicle) -> tuple[_AxleLaw, _AxleLaw]:
     return _car(vehicle)[0]
 
 
-def _extension(law: _AxleLaw, x: np.ndarray) -> tuple[float, float]:
-    """Suspension extension d [m] and its rate [m/s] from the state x = [q, q'] (or many states, (m, 8))."""
-    return x[..., :4] @ law.deflection, x[..., 4:] @ law.deflection
-
-
 def _switches(vehicle: Vehicle, controller=None) -> _SwitchTable:
     """The car's switching table (:class:`_SwitchTable`) with the controller's rows after its own (all affine)."""
     table = _car(vehicle)[1]
@@ -230,19 +225,6 @@ def _axle_rows(law: _AxleLaw, regime: tuple[int, int, int]):
     else:
         tyre_offset = -law.static_tire_load
     return suspension, offset, tyre_state, tyre_road, tyre_offset
-
-
-_AXLE_ROWS: dict = {}
-
-
-def _kept_axle_rows(law: _AxleLaw, regime: tuple[int, int, int]):
-    """:func:`_axle_rows`, kept per law (by identity: :func:`_car` keeps the laws) and regime, for the forces of every ride."""
-    cached = _AXLE_ROWS.get((id(law), regime))
-    if cached is None or cached[0] is not law:
-        if len(_AXLE_ROWS) >= 256:
-            _AXLE_ROWS.clear()
-        cached = _AXLE_ROWS[(id(law), regime)] = (law, _axle_rows(law, regime))
-    return cached[1]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -308,41 +290,58 @@ def regimes_of(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controll
     return groups
 
 
-def axle_forces(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=None, groups: dict | None = None) -> AxleForces:
-    """The axle forces of a computed ride (states (n, 8), road heights (n, 2)), regime by regime.
+def _output_rows(vehicle: Vehicle, key: tuple, controller=None) -> np.ndarray:
+    """(16, 11) over ``[x (8), u_front, u_rear, 1]`` in regime ``key``: the rates x' (8 rows), then per axle
+    (front, rear) the suspension force, the stop force, the tyre force beyond static and the actuator force.
+
+    The forces as in :func:`_axle_rows`; the stop's ``k_b (d + e_b)`` (bump) or ``k_r (d - e_r)`` (rebound).
+    """
+    state, state_input = _system(vehicle, key, controller)
+    rows = np.zeros((16, 11))
+    rows[:8] = np.hstack([state, state_input])
+    for side, (law, regime) in enumerate(zip(_laws(vehicle), key[:2])):
+        suspension, offset, tyre_state, tyre_road, tyre_offset = _axle_rows(law, regime)
+        rows[8 + side, :8], rows[8 + side, 10] = suspension, offset
+        if regime[1]:
+            clearance, stiffness = law.bump_stop if regime[1] == -1 else law.rebound_stop
+            rows[10 + side, :4], rows[10 + side, 10] = stiffness * law.deflection, -regime[1] * stiffness * clearance
+        rows[12 + side, :8], rows[12 + side, 8 + side], rows[12 + side, 10] = tyre_state, tyre_road, tyre_offset
+    if controller is not None:
+        gain, constant = controller.law(vehicle, key[2])
+        rows[14:16, :8], rows[14:16, 10] = gain, constant
+    rows.flags.writeable = False
+    return rows
+
+
+_OUTPUT_ROWS: dict = {}
+
+
+def ride_outputs(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=None, groups: dict | None = None):
+    """``(x' (n, 8), AxleForces)`` of a computed ride (states (n, 8), road heights (n, 2)): one product per regime.
 
     ``groups``: the ride's :func:`regimes_of`, if the caller has it already.
     """
     n = states.shape[0]
-    suspension, stop, tyre, actuator = (np.zeros((n, 2)) for _ in range(4))
+    augmented = np.hstack([states, roads, np.ones((n, 1))])
+    result = np.empty((n, 16))
     contact = np.ones((n, 2), dtype=bool)
-    laws = _laws(vehicle)
     for key, samples in (groups if groups is not None else regimes_of(vehicle, states, roads, controller)).items():
-        x = states[samples]
-        for side, (law, regime) in enumerate(zip(laws, key[:2])):
-            rows = _kept_axle_rows(law, regime)
-            suspension[samples, side] = x @ rows[0] + rows[1]
-            d, _ = _extension(law, x)
-            if regime[1] == -1:
-                stop[samples, side] = law.bump_stop[1] * (d + law.bump_stop[0])
-            elif regime[1] == 1:
-                stop[samples, side] = law.rebound_stop[1] * (d - law.rebound_stop[0])
-            tyre[samples, side] = x @ rows[2] + rows[3] * roads[samples, side] + rows[4]
-            contact[samples, side] = bool(regime[2])
-        if controller is not None:
-            gain, constant = controller.law(vehicle, key[2])
-            actuator[samples] = x @ gain.T + constant
-    return AxleForces(suspension, stop, tyre, actuator, contact)
+        rows = _kept(_OUTPUT_ROWS, vehicle, controller, key, lambda: _output_rows(vehicle, key, controller))  # noqa: B023 - called at once
+        result[samples] = augmented[samples] @ rows.T
+        for side in (0, 1):
+            if not key[side][2]:
+                contact[samples, side] = False
+    return result[:, :8], AxleForces(result[:, 8:10], result[:, 10:12], result[:, 12:14], result[:, 14:16], contact)
+
+
+def axle_forces(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=None, groups: dict | None = None) -> AxleForces:
+    """The axle forces of a computed ride (states (n, 8), road heights (n, 2)), regime by regime (:func:`ride_outputs`)."""
+    return ride_outputs(vehicle, states, roads, controller, groups)[1]
 
 
 def rates(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=None, groups: dict | None = None) -> np.ndarray:
-    """x' (n, 8) of a computed ride, regime by regime (``groups``: its :func:`regimes_of`, if known)."""
-    result = np.empty_like(states)
-    inputs = np.column_stack([roads, np.ones(states.shape[0])])
-    for key, samples in (groups if groups is not None else regimes_of(vehicle, states, roads, controller)).items():
-        state, state_input = _system(vehicle, key, controller)
-        result[samples] = states[samples] @ state.T + inputs[samples] @ state_input.T
-    return result
+    """x' (n, 8) of a computed ride, regime by regime (:func:`ride_outputs`)."""
+    return ride_outputs(vehicle, states, roads, controller, groups)[0]
 
 
 def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, controller=None) -> np.ndarray:

@@ -267,12 +267,11 @@ def simulate(vehicle: Vehicle, road: Road, speed: float, duration: float, dt: fl
     initial_coordinates = np.linalg.solve(mats.stiffness, mats.input_stiffness @ u[0])
     initial = np.concatenate([initial_coordinates, np.zeros(4)])
     if not vehicle.is_linear or controller is not None:
-        from .nonlinear import integrate, rates, regimes_of  # the piecewise-affine car: stops, bump/rebound damping, lift-off, a controller
+        from .nonlinear import integrate, ride_outputs  # the piecewise-affine car: stops, bump/rebound damping, lift-off, a controller
 
         states = integrate(vehicle, u, dt, initial, controller)
-        groups = regimes_of(vehicle, states, u, controller)
-        return _response(vehicle, road, speed, time, dt, u, states, rates(vehicle, states, u, controller, groups),
-                         _nonlinear_signals(vehicle, states, u, controller, groups))
+        rates, forces = ride_outputs(vehicle, states, u, controller)
+        return _response(vehicle, road, speed, time, dt, u, states, rates, _nonlinear_signals(vehicle, forces))
     if mats.modal_basis.usable:
         states = propagate_modes(mats.modal_basis, u, dt, initial)
     else:  # a nearly defective system: the matrix exponential of the whole state
@@ -281,11 +280,8 @@ def simulate(vehicle: Vehicle, road: Road, speed: float, duration: float, dt: fl
     return _response(vehicle, road, speed, time, dt, u, states, states @ mats.state.T + u @ mats.input.T)
 
 
-def _nonlinear_signals(vehicle, states, u, controller, groups=None) -> dict:
-    """Per-wheel forces [N] and contact of the nonlinear car, in the output table's signs (:mod:`vdm.outputs`)."""
-    from .nonlinear import axle_forces
-
-    forces = axle_forces(vehicle, states, u, controller, groups)
+def _nonlinear_signals(vehicle, forces) -> dict:
+    """Per-wheel forces [N] and contact of the nonlinear car (:class:`vdm.nonlinear.AxleForces`), in the output table's signs (:mod:`vdm.outputs`)."""
     signals = {}
     for side, (name, axle) in enumerate((("front", vehicle.front), ("rear", vehicle.rear))):
         wheels = axle.wheels
