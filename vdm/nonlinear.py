@@ -363,11 +363,11 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     regimes: dict = {}
 
     def regime(pattern: tuple) -> tuple[Regime, np.ndarray]:
-        """The regime of a sign pattern (a tuple), and the pattern as an array (to test whole blocks against)."""
+        """The regime of a sign pattern (a tuple), and the pattern repeated for MAX_BLOCK samples (to test whole blocks against)."""
         found = regimes.get(pattern)
         if found is None:
             signs = np.array(pattern, dtype=bool)
-            found = regimes[pattern] = (_regime(vehicle, controller, table, signs, dt), signs)
+            found = regimes[pattern] = (_regime(vehicle, controller, table, signs, dt), np.tile(signs, MAX_BLOCK))
         return found
 
     # A block from sample k multiplies [x_k, u_k, u_{k+1}, ..]: the inputs flat, with room for 8 numbers before
@@ -375,34 +375,37 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     lifted = np.concatenate([np.zeros(8), inputs.ravel()])
     states = np.empty((n, 8))
     states[0] = x = np.asarray(initial, dtype=float)
+    flat = states.reshape(-1)  # sample j's state at 8 j .. 8 j + 8
     pattern = tuple((table.values(x, u[0]) > 0).tolist())
     law, signs = regime(pattern)
-    values = slice(8, 8 + count)  # the columns of a block's switching values (then their rates)
     k, block, valid_from = 0, FIRST_BLOCK, 0.0  # x: the state at sample k on law's path, which holds from valid_from of step k
     switched_at, switches = -1, 0
     while k < n - 1:
         m = min(block, n - 1 - k)
         lifted[3 * k:3 * k + 8] = x
         ahead = law.ahead(lifted[3 * k:3 * k + 11 + 3 * m])  # samples k .. k+m if the regime holds: states, switching values, their rates
-        flipped = (ahead[1:, values] > 0) != signs
-        first = int(flipped.argmax()) if count else 0  # the first sample (row-major) where a value has changed sign, if any
-        stay = first // count if count else 0
-        if not count or not flipped[stay, first % count]:  # (no switching values: an active car without a force limit)
-            states[k + 1:k + m + 1] = ahead[1:, :8]
-            x, k, valid_from, block = ahead[m, :8], k + m, 0.0, min(2 * block, MAX_BLOCK)
+        values = 8 * (m + 1)  # where the block's switching values start (sample k's), then their rates at values + count (m + 1)
+        flipped = (ahead[values + count:values + count * (m + 1)] > 0) != signs[:count * m]  # samples k+1 .. k+m
+        first = int(flipped.argmax()) if count else 0  # the first value (sample by sample) that has changed sign, if any
+        if not count or not flipped[first]:  # (no switching values: an active car without a force limit)
+            flat[8 * (k + 1):8 * (k + m + 1)] = ahead[8:values]
+            x, k, valid_from, block = ahead[8 * m:values], k + m, 0.0, min(2 * block, MAX_BLOCK)
             continue
+        stay = first // count  # samples k+1 .. k+stay hold; the value changed sign in step k+stay
         if stay:
-            states[k + 1:k + stay + 1] = ahead[1:stay + 1, :8]
+            flat[8 * (k + 1):8 * (k + stay + 1)] = ahead[8:8 * (stay + 1)]
             k, valid_from = k + stay, 0.0
         switches = switches + 1 if switched_at == k else 1
         switched_at, block = k, FIRST_BLOCK
         if switches > MAX_SWITCHES_PER_STEP:  # chattering: finish the step in this regime, carry on in the one at its end
-            states[k + 1] = x = ahead[stay + 1, :8]
+            flat[8 * (k + 1):8 * (k + 2)] = x = ahead[8 * (stay + 1):8 * (stay + 2)]
             k, valid_from = k + 1, 0.0
-            pattern = tuple((ahead[stay + 1, values] > 0).tolist())
+            pattern = tuple((ahead[values + count * (stay + 1):values + count * (stay + 2)] > 0).tolist())
         else:
-            lifted[3 * k:3 * k + 8] = ahead[stay, :8]
-            x, pattern, valid_from = _switch(law, regime, lifted[3 * k:3 * k + 14], slopes[k].tolist(), ahead[stay:stay + 2, 8:].tolist(), pattern, valid_from)
+            lifted[3 * k:3 * k + 8] = ahead[8 * stay:8 * (stay + 1)]
+            rates = values + count * (m + 1) + count * stay
+            x, pattern, valid_from = _switch(law, regime, lifted[3 * k:3 * k + 14], slopes[k].tolist(), ahead[values + count * stay:values + count * (stay + 2)].tolist(),
+                                             ahead[rates:rates + 2 * count].tolist(), pattern, valid_from)
         law, signs = regime(pattern)
     return states
 
@@ -469,22 +472,21 @@ SIMULTANEOUS = 1e-9
 """Switching values whose crossings are this close (as fractions of a step) change the regime together."""
 
 
-def _switch(law: Regime, regime, lifted: np.ndarray, slopes: list, ends: list, pattern: tuple, valid_from: float):
+def _switch(law: Regime, regime, lifted: np.ndarray, slopes: list, values: list, rates: list, pattern: tuple, valid_from: float):
     """Locate the first crossing in step ``k`` after ``valid_from``; ``(virtual start, pattern, crossing)`` of the new regime.
 
     ``lifted``: ``[x_k, u_k, u_{k+1}]``, ``x_k`` the (virtual) start of the step on the path of ``law``, the regime of ``pattern``;
-    ``ends``: the switching values and their step rates (without the road part's ``slopes``)
-    at the step's start and end (two lists, from :meth:`vdm.regimes.Regime.ahead`). Each
+    ``values``, ``rates``: the switching values and their step rates (without the road part's ``slopes``)
+    at the step's start then its end (lists of 2 s, from :meth:`vdm.regimes.Regime.ahead`). Each
     value that changed sign is located on the cubic Hermite interpolant of its exact path
     over the step (:func:`vdm.regimes.hermite_root`), the earliest wins; the old regime's
     exact state there is propagated back to the step's start in the new regime
     (:meth:`vdm.regimes.Regime.virtual_start`). Python floats throughout: a few rows, where
     numpy's calls would cost more than the arithmetic.
     """
-    start, end = ends
     count = len(pattern)
-    roots = [(hermite_root(start[i], start[count + i] + slopes[i], end[i], end[count + i] + slopes[i], after=valid_from), i)
-             for i, was in enumerate(pattern) if (end[i] > 0) != was]
+    roots = [(hermite_root(values[i], rates[i] + slopes[i], values[count + i], rates[count + i] + slopes[i], after=valid_from), i)
+             for i, was in enumerate(pattern) if (values[count + i] > 0) != was]
     first = min(roots)[0]
     changed = list(pattern)
     for t, i in roots:

@@ -108,28 +108,30 @@ class Regime:
         self._maps = None
 
     def ahead(self, lifted: np.ndarray) -> np.ndarray:
-        """Samples ``k .. k + steps`` (steps <= MAX_BLOCK) from ``lifted = [x_k, u_k, .., u_{k+steps}]`` (8 + 3 (steps + 1)), one product.
+        """Samples ``k .. k + m`` (m <= MAX_BLOCK) from ``lifted = [x_k, u_k, .., u_{k+m}]`` (8 + 3 (m + 1)), one product.
 
-        Returns (steps + 1, 8 + 2 s): per sample its state, its switching values ``W x + S [u, 1]``
-        and their step rates ``dt (W A x + W B [u, 1])`` (the caller adds the road part's change
-        over the step, ``S`` times the road's): the row of sample ``k`` is ``x_k`` itself, lifted.
+        Returns, flat and in this order (each part contiguous, sample by sample): the states
+        (8 (m + 1); the first is ``x_k`` itself), the switching values ``W x + S [u, 1]``
+        (s (m + 1)) and their step rates ``dt (W A x + W B [u, 1])`` (s (m + 1); the caller adds
+        the road part's change over the step, ``S`` times the road's).
         """
         steps = (lifted.size - 8) // 3 - 1
         matrix = self._blocks.get(steps)
         if matrix is None:
             matrix = self._blocks[steps] = self._block(steps)
-        return (matrix @ lifted).reshape(steps + 1, -1)
+        return matrix @ lifted
 
     def _block(self, steps: int) -> np.ndarray:
         """The matrix of :meth:`ahead`: ((steps + 1) (8 + 2 s), 8 + 3 (steps + 1))."""
-        size, lift = 8 * steps, np.vstack([np.eye(8), self.switch_rows, self.step_rate_rows])
+        size, count = 8 * steps, self.switch_rows.shape[0]
         propagate = np.vstack([np.hstack([np.eye(8), np.zeros((8, 3 * (steps + 1)))]),  # sample k: x itself
-                               np.hstack([self.powers[:size], self.response[:size, :3 * (steps + 1)]])])
-        matrix = lift @ propagate.reshape(steps + 1, 8, -1)  # (steps + 1, 8 + 2 s, 8 + 3 (steps + 1))
-        own_input = np.vstack([np.zeros((8, 3)), self.switch_inputs, self.step_rate_inputs])
-        for j in range(steps + 1):  # the values' and rates' input parts, from the input at their own sample
-            matrix[j, :, 8 + 3 * j:8 + 3 * j + 3] += own_input
-        return matrix.reshape((steps + 1) * lift.shape[0], -1)
+                               np.hstack([self.powers[:size], self.response[:size, :3 * (steps + 1)]])]).reshape(steps + 1, 8, -1)
+        values, rates = self.switch_rows @ propagate, self.step_rate_rows @ propagate  # (steps + 1, s, 8 + 3 (steps + 1))
+        for j in range(steps + 1):  # their input parts from the input at their own sample
+            values[j, :, 8 + 3 * j:8 + 3 * j + 3] += self.switch_inputs
+            rates[j, :, 8 + 3 * j:8 + 3 * j + 3] += self.step_rate_inputs
+        columns = 8 + 3 * (steps + 1)
+        return np.vstack([propagate.reshape(8 * (steps + 1), columns), values.reshape(count * (steps + 1), columns), rates.reshape(count * (steps + 1), columns)])
 
     def part(self, x: np.ndarray, inputs: np.ndarray, k: int, start: float, end: float) -> np.ndarray:
         """The state at fraction ``end`` of step ``k`` from state ``x`` at fraction ``start`` (both in [0, 1], either order).
