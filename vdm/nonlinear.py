@@ -385,7 +385,7 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
         lifted[3 * k:3 * k + 8] = x
         ahead = law.ahead(lifted[3 * k:3 * k + 11 + 3 * m])  # samples k .. k+m if the regime holds: states, switching values, their rates
         values = 8 * (m + 1)  # where the block's switching values start (sample k's), then their rates at values + count (m + 1)
-        flipped = (ahead[values + count:values + count * (m + 1)] > 0) != signs[:count * m]  # samples k+1 .. k+m
+        flipped = (ahead[values + count:values + count * (m + 1)] > 0.0) != signs[:count * m]  # samples k+1 .. k+m
         first = int(flipped.argmax()) if count else 0  # the first value (sample by sample) that has changed sign, if any
         if not count or not flipped[first]:  # (no switching values: an active car without a force limit)
             flat[8 * (k + 1):8 * (k + m + 1)] = ahead[8:values]
@@ -404,8 +404,10 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
         else:
             lifted[3 * k:3 * k + 8] = ahead[8 * stay:8 * (stay + 1)]
             rates = values + count * (m + 1) + count * stay
-            x, pattern, valid_from = _switch(law, regime, lifted[3 * k:3 * k + 14], slopes[k].tolist(), ahead[values + count * stay:values + count * (stay + 2)].tolist(),
-                                             ahead[rates:rates + 2 * count].tolist(), pattern, valid_from)
+            x, pattern, valid_from, (law, signs) = _switch(law, regime, lifted[3 * k:3 * k + 14], slopes[k].tolist(),
+                                                           ahead[values + count * stay:values + count * (stay + 2)].tolist(),
+                                                           ahead[rates:rates + 2 * count].tolist(), pattern, valid_from)
+            continue
         law, signs = regime(pattern)
     return states
 
@@ -473,7 +475,7 @@ SIMULTANEOUS = 1e-9
 
 
 def _switch(law: Regime, regime, lifted: np.ndarray, slopes: list, values: list, rates: list, pattern: tuple, valid_from: float):
-    """Locate the first crossing in step ``k`` after ``valid_from``; ``(virtual start, pattern, crossing)`` of the new regime.
+    """Locate the first crossing in step ``k`` after ``valid_from``; ``(virtual start, pattern, crossing, regime(pattern))`` of the new regime.
 
     ``lifted``: ``[x_k, u_k, u_{k+1}]``, ``x_k`` the (virtual) start of the step on the path of ``law``, the regime of ``pattern``;
     ``values``, ``rates``: the switching values and their step rates (without the road part's ``slopes``)
@@ -493,4 +495,5 @@ def _switch(law: Regime, regime, lifted: np.ndarray, slopes: list, values: list,
         if t - first <= SIMULTANEOUS:  # values that cross together (a semi-active law's rows all vanish with the rate)
             changed[i] = not changed[i]
     pattern = tuple(changed)
-    return law.virtual_start(regime(pattern)[0], lifted, first), pattern, first
+    new = regime(pattern)
+    return law.virtual_start(new[0], lifted, first), pattern, first, new

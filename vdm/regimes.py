@@ -119,7 +119,7 @@ class Regime:
         matrix = self._blocks.get(steps)
         if matrix is None:
             matrix = self._blocks[steps] = self._block(steps)
-        return matrix @ lifted
+        return matrix.dot(lifted)  # (ndarray.dot: less overhead than @ for one matrix-vector product)
 
     def _block(self, steps: int) -> np.ndarray:
         """The matrix of :meth:`ahead`: ((steps + 1) (8 + 2 s), 8 + 3 (steps + 1))."""
@@ -170,7 +170,7 @@ class Regime:
             return new.part(self.part(x, inputs, 0, 0.0, fraction), inputs, 0, fraction, 0.0)
         degrees, stack = composed
         chebyshev = np.cos(degrees * math.acos(2.0 * fraction - 1.0))  # T_j(2 f - 1), f in [0, 1]
-        return chebyshev @ (stack @ lifted).reshape(degrees.size, 8)
+        return chebyshev.dot(stack.dot(lifted).reshape(degrees.size, 8))
 
     def part_map(self, start: np.ndarray, end: np.ndarray) -> np.ndarray:
         """The part step's matrices (m, 8, 14) from ``start`` to ``end`` (fractions of a step, arrays (m,)).
