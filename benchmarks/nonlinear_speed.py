@@ -2,9 +2,10 @@
 
 Same process, same road (the paper's track, roads.gillespie(), at 72 km/h), the default time step of
 vdm.simulate (1/20 of the fastest period); median of repeats. Prints each time and its ratio to the
-linear exact solution. Target (issue 13): under 10x the linear one. Both paths keep a car's matrices
-between rides (vdm.model.matrices, the regimes of vdm.nonlinear); one line rides a new car object each
-time, so that its regimes are set up within the ride.
+linear exact solution. Target (issue 13): under 10x the linear one. Both paths keep a design's matrices
+between rides (vdm.model.matrices, the regimes of vdm.nonlinear, both keyed by the design's values); two
+lines ride a new design each time (the mass 0.01 kg more), as a dashboard's first ride after a change
+does, so that the matrices are set up within the ride: the nonlinear one is compared with the linear one.
 
 Run: ``.venv/bin/python benchmarks/nonlinear_speed.py [--repeats 5]``
 """
@@ -13,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import itertools
 import statistics
 import sys
 import time
@@ -37,11 +39,11 @@ def main(argv=None) -> int:
     car, road, speed, duration = vdm.presets.paper(), roads.gillespie(), 20.0, 10.0
     nonlinear_axles = dict(bump_stop=vdm.Stop(0.03, 2e5), rebound_stop=vdm.Stop(0.08, 1e5), damping_rebound=500.0, tire_lift_off=True)
     nonlinear = dataclasses.replace(car, front=dataclasses.replace(car.front, **nonlinear_axles), rear=dataclasses.replace(car.rear, **nonlinear_axles))
+    designs = itertools.count(1)
+    new_design = lambda vehicle: dataclasses.replace(vehicle, mass=vehicle.mass + 0.01 * next(designs))  # noqa: E731 - never ridden before
     cases = {
         "linear (exact, modal)": lambda: vdm.simulate(car, road, speed, duration),
         "stops + rebound damping + lift-off": lambda: vdm.simulate(nonlinear, road, speed, duration),
-        # a car object never ridden before: its regimes' matrices are set up in the ride (a new design in the dashboard)
-        "the same, a new car object each ride": lambda: vdm.simulate(dataclasses.replace(nonlinear), road, speed, duration),
         "skyhook 2000 N s/m (active)": lambda: vdm.simulate(car, road, speed, duration, controller=active.skyhook(2000.0)),
         "semi-active skyhook 100-3000 N s/m": lambda: vdm.simulate(car, road, speed, duration, controller=active.skyhook(2000.0, semi_active=True, c_min=100.0, c_max=3000.0)),
         "LQR (default weights)": lambda: vdm.simulate(car, road, speed, duration, controller=active.lqr(car)),
@@ -53,7 +55,13 @@ def main(argv=None) -> int:
     baseline = timed(cases["linear (exact, modal)"], args.repeats)
     for name, case in cases.items():
         seconds = baseline if name.startswith("linear") else timed(case, args.repeats)
-        print(f"  {name:<40} {1000 * seconds:8.1f} ms   {seconds / baseline:6.1f}x linear   (target < 10x)")
+        print(f"  {name:<44} {1000 * seconds:8.1f} ms   {seconds / baseline:6.1f}x linear   (target < 10x)")
+    # a new design each ride: its matrices (the linear car's) and regimes (the nonlinear car's) set up in the ride
+    new_linear = timed(lambda: vdm.simulate(new_design(car), road, speed, duration), args.repeats)
+    new_nonlinear = timed(lambda: vdm.simulate(new_design(nonlinear), road, speed, duration), args.repeats)
+    print(f"\n  {'linear, a new design each ride':<44} {1000 * new_linear:8.1f} ms   {new_linear / new_linear:6.1f}x")
+    print(f"  {'stops + rebound + lift-off, a new design':<44} {1000 * new_nonlinear:8.1f} ms   {new_nonlinear / new_linear:6.1f}x the new linear design"
+          f"   ({new_nonlinear / baseline:.1f}x the kept linear one)")
     return 0
 
 

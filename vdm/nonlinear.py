@@ -157,19 +157,15 @@ _LAWS: dict = {}
 
 
 def _car(vehicle: Vehicle) -> tuple[tuple[_AxleLaw, _AxleLaw], _SwitchTable]:
-    """Both axles' laws and the switching table, cached by the vehicle object's identity.
-
-    Called for every switching test of a ride (thousands of times): hashing the nested
-    frozen dataclass each time cost more than the test itself. The cache holds the
-    vehicle, so its id cannot be reused while it is cached.
-    """
-    cached = _LAWS.get(id(vehicle))
-    if cached is None or cached[0] is not vehicle:
+    """Both axles' laws and the switching table, kept per design (a frozen :class:`~vdm.Vehicle` is its own key,
+    as for :func:`vdm.model.matrices`; hashing one costs about 3 microseconds, and a ride asks a few dozen times)."""
+    cached = _LAWS.get(vehicle)
+    if cached is None:
         if len(_LAWS) >= 64:
             _LAWS.clear()
         laws = (_law(vehicle, vehicle.front, vehicle.front.cg_distance, 2, "front"),
                 _law(vehicle, vehicle.rear, -vehicle.rear.cg_distance, 3, "rear"))
-        cached = _LAWS[id(vehicle)] = (vehicle, laws, _switch_table(laws))
+        cached = _LAWS[vehicle] = (vehicle, laws, _switch_table(laws))
     return cached[1], cached[2]
 
 
@@ -419,24 +415,24 @@ REGIMES_KEPT = 64
 
 
 def _kept(cache: dict, vehicle: Vehicle, controller, key, make):
-    """``make()``, kept in ``cache`` per car (by identity, as :func:`_car` keeps the laws), controller and ``key``.
+    """``make()``, kept in ``cache`` per design (by value, as :func:`_car` keeps the laws), controller and ``key``.
 
     A controller is compared by value where it can be hashed (skyhook and groundhook: a few
-    numbers), else by identity (LQR holds arrays). The entry holds the car and the controller,
-    so their ids cannot be reused while it is kept.
+    numbers), else by identity (LQR holds arrays; the entry holds it, so its id cannot be
+    reused while it is kept).
     """
     try:
         hash(controller)
         by_value = True
     except TypeError:
         by_value = False
-    cache_key = (id(vehicle), controller if by_value else id(controller), key)
+    cache_key = (vehicle, controller if by_value else id(controller), key)
     cached = cache.get(cache_key)
-    if cached is None or cached[0] is not vehicle or (not by_value and cached[1] is not controller):
+    if cached is None or (not by_value and cached[0] is not controller):
         if len(cache) >= REGIMES_KEPT:
             cache.clear()
-        cached = cache[cache_key] = (vehicle, controller, make())
-    return cached[2]
+        cached = cache[cache_key] = (controller, make())
+    return cached[1]
 
 
 def _regime(vehicle: Vehicle, controller, table: _SwitchTable, pattern: np.ndarray, dt: float) -> Regime:

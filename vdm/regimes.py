@@ -17,6 +17,7 @@ forces), solved exactly in two ways:
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -127,9 +128,10 @@ class Regime:
         propagate = np.vstack([np.hstack([np.eye(8), np.zeros((8, 3 * (steps + 1)))]),  # sample k: x itself
                                np.hstack([self.powers[:size], self.response[:size, :3 * (steps + 1)]])]).reshape(steps + 1, 8, -1)
         values, rates = self.switch_rows @ propagate, self.step_rate_rows @ propagate  # (steps + 1, s, 8 + 3 (steps + 1))
-        for j in range(steps + 1):  # their input parts from the input at their own sample
-            values[j, :, 8 + 3 * j:8 + 3 * j + 3] += self.switch_inputs
-            rates[j, :, 8 + 3 * j:8 + 3 * j + 3] += self.step_rate_inputs
+        sample = np.arange(steps + 1)[:, None]  # their input parts from the input at their own sample (columns 8 + 3 j ..)
+        own = 8 + 3 * sample + np.arange(3)
+        values[sample, :, own] += self.switch_inputs.T  # (steps + 1, 3, s) by advanced indexing
+        rates[sample, :, own] += self.step_rate_inputs.T
         columns = 8 + 3 * (steps + 1)
         return np.vstack([propagate.reshape(8 * (steps + 1), columns), values.reshape(count * (steps + 1), columns), rates.reshape(count * (steps + 1), columns)])
 
@@ -209,8 +211,8 @@ class Regime:
         """
         if self._maps is None:
             self._maps = (None,)
-            scale = np.r_[np.ones(4), np.full(4, self.dt)]  # rows: velocities in metres per step
-            scale = scale[:, None] / np.r_[scale, np.ones(6)][None, :]  # columns: per metre of the state's, per unit input
+            rows = np.repeat([1.0, self.dt], 4)  # rows: velocities in metres per step
+            scale = rows[:, None] / np.concatenate([rows, np.ones(6)])[None, :]  # columns: per metre of the state's, per unit input
             terms = 12
             while terms <= MAX_PART_MAP_DEGREE:
                 nodes, fit = _chebyshev_fit(terms)
@@ -290,12 +292,20 @@ def _smallest_quadratic_root(a: float, b: float, c: float, limit: float) -> floa
     return min(inside) if inside else limit
 
 
+@functools.lru_cache(maxsize=None)
 def _chebyshev_fit(terms: int):
     """Chebyshev points of the first kind on [0, 1] (as fractions ``f``) and the matrix from values there to coefficients."""
     angles = np.pi * (np.arange(terms) + 0.5) / terms
     fit = np.cos(np.outer(np.arange(terms), angles)) * (2.0 / terms)
     fit[0] /= 2.0
     return (1.0 + np.cos(angles)) / 2.0, fit
+
+
+@functools.lru_cache(maxsize=None)
+def _chebyshev_at_nodes(terms: int, nodes: int) -> np.ndarray:
+    """(nodes, terms): ``T_j`` at the ``nodes`` Chebyshev points of :func:`_chebyshev_fit` (a series' values there)."""
+    points, _ = _chebyshev_fit(nodes)
+    return np.cos(np.outer(np.arccos(2.0 * points - 1.0), np.arange(terms)))
 
 
 def _composed(maps, new_maps):
@@ -307,9 +317,9 @@ def _composed(maps, new_maps):
     if maps is None or new_maps is None:
         return None
     terms = maps[0] + new_maps[0] - 1  # a product of polynomials of degrees a - 1 and b - 1
-    nodes, fit = _chebyshev_fit(terms)
-    at_nodes = lambda coefficients: np.tensordot(np.cos(np.outer(np.arccos(2.0 * nodes - 1.0), np.arange(coefficients.shape[0]))), coefficients, axes=(1, 0))  # noqa: E731
-    forward, backward = at_nodes(maps[1]), at_nodes(new_maps[2])
+    _, fit = _chebyshev_fit(terms)
+    forward = np.tensordot(_chebyshev_at_nodes(maps[0], terms), maps[1], axes=(1, 0))  # (terms, 8, 14) at the nodes
+    backward = np.tensordot(_chebyshev_at_nodes(new_maps[0], terms), new_maps[2], axes=(1, 0))
     composed = backward[:, :, :8] @ forward
     composed[:, :, 8:] += backward[:, :, 8:]
     return np.arange(terms, dtype=float), np.ascontiguousarray(np.tensordot(fit, composed, axes=(1, 0)).reshape(terms * 8, 14))
@@ -322,9 +332,11 @@ def _foh_gains_grid(eigenvalues: np.ndarray, steps: np.ndarray):
     e = np.expm1(x)
     small = np.abs(x) < 1e-2  # the series where the subtraction would lose digits (as in foh_gains), and h = 0
     safe = np.where(small, 1.0, x)
-    g1 = np.where(small, h * (1.0 + x / 2.0 + x * x / 6.0 + x ** 3 / 24.0 + x ** 4 / 120.0 + x ** 5 / 720.0), h * e / safe)
-    series = _G2_SERIES[0]
-    for coefficient in _G2_SERIES[1:]:
-        series = series * x + coefficient
-    g2 = np.where(small, h * series, h * (e - x) / (safe * safe))
+    g1, g2 = h * e / safe, h * (e - x) / (safe * safe)
+    if small.any():
+        xs, hs = x[small], h[small]
+        series = _G2_SERIES[0]  # g2 / h = sum x^n / (n + 2)!; g1 / h = sum x^n / (n + 1)! = 1 + x (g2 / h)
+        for coefficient in _G2_SERIES[1:]:
+            series = series * xs + coefficient
+        g1[small], g2[small] = hs * (1.0 + xs * series), hs * series
     return np.exp(x), g1, g2
