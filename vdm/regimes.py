@@ -75,7 +75,7 @@ class Regime:
         self.step_rate_rows, self.step_rate_inputs = dt * (switch_rows @ state), dt * (switch_rows @ state_input)
         eigenvalues, vectors = np.linalg.eig(state)
         inverse = np.linalg.inv(vectors)
-        condition = np.linalg.norm(vectors, 1) * np.linalg.norm(inverse, 1)  # the 1-norm condition number, without an SVD
+        condition = np.abs(vectors).sum(axis=0).max() * np.abs(inverse).sum(axis=0).max()  # the 1-norm condition number, without an SVD
         self.modal = bool(condition < MODAL_CONDITION_LIMIT and np.min(np.abs(eigenvalues)) > SMALLEST_MODAL_EIGENVALUE)
         if self.modal:
             self.eigenvalues, self.vectors, self.inverse = eigenvalues, vectors, inverse
@@ -83,17 +83,12 @@ class Regime:
             mu, g1, g2 = foh_gains(eigenvalues, dt)
             transition = ((vectors * mu) @ inverse).real
             first, ramp = ((vectors * g1) @ drive).real, ((vectors * g2) @ drive).real
-            # for part steps (see part), from [u_k, 1, u_{k+1}, 1]: D_k = (d_k + c_k / (lambda dt)) / lambda,
-            # C_k = c_k / lambda and P_k = c_k / (lambda dt), with c_k = d_{k+1} - d_k the drive's change over the step
-            reciprocal = (1.0 / eigenvalues)[:, None]
-            per_step = np.hstack([-drive, drive]) * (reciprocal / dt)
-            self.part_terms = np.vstack([reciprocal * (np.hstack([drive, 0 * drive]) + per_step), reciprocal * np.hstack([-drive, drive]), per_step])
         else:  # nearly defective, or a free body (both axles in the air): the matrix exponential
             transition, first, ramp = discretise_foh(state, state_input, dt)
-        powers = [np.eye(8), transition]
-        while len(powers) <= MAX_BLOCK:  # Phi^0 .. Phi^MAX_BLOCK by doubling
-            powers.extend(np.stack(powers[1:]) @ powers[-1])
-        powers = np.stack(powers[:MAX_BLOCK + 1])
+        powers = np.empty((MAX_BLOCK + 1, 8, 8))
+        powers[0] = np.eye(8)
+        for j in range(MAX_BLOCK):  # Phi^0 .. Phi^MAX_BLOCK (16 products of 8 x 8: cheaper than stacking them)
+            powers[j + 1] = powers[j].dot(transition)
         self.powers = powers[1:].reshape(-1, 8)  # (8 MAX_BLOCK, 8): Phi^1 .. Phi^MAX_BLOCK stacked
         # x_{k+j+1} = Phi^(j+1) x_k + sum_{i<=j} Phi^(j-i) w_{k+i},  w_i = F1 [u_i, 1] + F2 [u_{i+1}, 1] (F1 = G1 - G2, F2 = G2):
         # the input u_{k+l} reaches x_{k+j+1} through Phi^(D-1) F1 + Phi^D F2 with D = j + 1 - l (no F1 term at D = 0,
@@ -107,6 +102,7 @@ class Regime:
         self._blocks: dict = {}
         self._pairs: dict = {}
         self._maps = None
+        self._part_terms = None
 
     def ahead(self, lifted: np.ndarray) -> np.ndarray:
         """Samples ``k .. k + m`` (m <= MAX_BLOCK) from ``lifted = [x_k, u_k, .., u_{k+m}]`` (8 + 3 (m + 1)), one product.
@@ -152,7 +148,13 @@ class Regime:
             transition, g1, g2 = discretise_foh(self.state, self.state_input, h)
             change = inputs[k + 1] - inputs[k]
             return transition @ x + g1 @ (inputs[k] + start * change) + g2 @ ((end - start) * change)
-        z = _modal_part(self.inverse @ x, np.expm1(self.eigenvalues * h), self.part_terms @ inputs[k:k + 2].ravel(), start, h)
+        if self._part_terms is None:
+            # from [u_k, 1, u_{k+1}, 1]: D_k = (d_k + c_k / (lambda dt)) / lambda, C_k = c_k / lambda and
+            # P_k = c_k / (lambda dt), with d = V^-1 B [u, 1] the modal drive and c_k = d_{k+1} - d_k its change over the step
+            drive, reciprocal = self.inverse @ self.state_input, (1.0 / self.eigenvalues)[:, None]
+            per_step = np.hstack([-drive, drive]) * (reciprocal / self.dt)
+            self._part_terms = np.vstack([reciprocal * (np.hstack([drive, 0 * drive]) + per_step), reciprocal * np.hstack([-drive, drive]), per_step])
+        z = _modal_part(self.inverse @ x, np.expm1(self.eigenvalues * h), self._part_terms @ inputs[k:k + 2].ravel(), start, h)
         return (self.vectors @ z).real
 
     def virtual_start(self, new: "Regime", lifted: np.ndarray, fraction: float) -> np.ndarray:
@@ -216,8 +218,8 @@ class Regime:
             terms = 12
             while terms <= MAX_PART_MAP_DEGREE:
                 nodes, fit = _chebyshev_fit(terms)
-                maps = [np.tensordot(fit, self.part_map(0.0 * nodes, nodes), axes=(1, 0)),
-                        np.tensordot(fit, self.part_map(nodes, 0.0 * nodes), axes=(1, 0))]
+                both = self.part_map(np.concatenate([0.0 * nodes, nodes]), np.concatenate([nodes, 0.0 * nodes]))  # forward, then back
+                maps = [np.tensordot(fit, both[:terms], axes=(1, 0)), np.tensordot(fit, both[terms:], axes=(1, 0))]
                 tail = max(np.abs(m[-2:] * scale).max() / np.abs(m * scale).max() for m in maps)
                 if tail < PART_MAP_TOLERANCE:
                     self._maps = (terms, *maps)
