@@ -167,7 +167,7 @@ class Regime:
         """
         pair = self._pairs.get(id(new))
         if pair is None or pair[0] is not new:
-            pair = self._pairs[id(new)] = (new, _composed(self.part_maps(), new.part_maps()))
+            pair = self._pairs[id(new)] = (new, _composed(self.part_maps(), new.part_maps(), self._scale()))
         composed = pair[1]
         if composed is None:  # a map that needs too many terms (a very stiff stop): exact, in two part steps
             x, inputs = lifted[:8], lifted[8:].reshape(2, 3)
@@ -200,6 +200,11 @@ class Regime:
         s, c = start[:, None, None], (end - start)[:, None, None]
         return np.concatenate([transition, (1 - s) * first - c * ramp, s * first + c * ramp], axis=2)
 
+    def _scale(self) -> np.ndarray:
+        """(8, 14): a part map's entries made comparable (rows: velocities in metres per step; columns: per metre of the state's, per unit input)."""
+        rows = np.repeat([1.0, self.dt], 4)
+        return rows[:, None] / np.concatenate([rows, np.ones(6)])[None, :]
+
     def part_maps(self):
         """``(terms, forward, backward)``: the part steps from the step's start to fraction ``f``, and back, as polynomials in ``f``.
 
@@ -213,8 +218,7 @@ class Regime:
         """
         if self._maps is None:
             self._maps = (None,)
-            rows = np.repeat([1.0, self.dt], 4)  # rows: velocities in metres per step
-            scale = rows[:, None] / np.concatenate([rows, np.ones(6)])[None, :]  # columns: per metre of the state's, per unit input
+            scale = self._scale()
             terms = 12
             while terms <= MAX_PART_MAP_DEGREE:
                 nodes, fit = _chebyshev_fit(terms)
@@ -310,11 +314,14 @@ def _chebyshev_at_nodes(terms: int, nodes: int) -> np.ndarray:
     return np.cos(np.outer(np.arccos(2.0 * points - 1.0), np.arange(terms)))
 
 
-def _composed(maps, new_maps):
+def _composed(maps, new_maps, scale: np.ndarray):
     """``(degrees, stack)``: the backward map of ``new_maps`` after the forward map of ``maps`` (:meth:`Regime.part_maps`).
 
     ``x_virtual(f) = B(f) [F(f) [x, u_k, u_{k+1}], u_k, u_{k+1}] = sum_j T_j(2 f - 1) C_j [x, u_k, u_{k+1}]``,
-    ``stack`` the ``C_j`` (terms, 8, 14) as (8 terms, 14); ``None`` if either map is missing.
+    ``stack`` the ``C_j`` (terms, 8, 14) as (8 terms, 14); ``None`` if either map is missing. The
+    product has as many terms as both maps together, but its trailing ones are round-off: those
+    whose sum (each scaled by ``scale``, as in :meth:`Regime.part_maps`) is below
+    :data:`PART_MAP_TOLERANCE` of the largest are dropped (about half of them).
     """
     if maps is None or new_maps is None:
         return None
@@ -324,7 +331,11 @@ def _composed(maps, new_maps):
     backward = np.tensordot(_chebyshev_at_nodes(new_maps[0], terms), new_maps[2], axes=(1, 0))
     composed = backward[:, :, :8] @ forward
     composed[:, :, 8:] += backward[:, :, 8:]
-    return np.arange(terms, dtype=float), np.ascontiguousarray(np.tensordot(fit, composed, axes=(1, 0)).reshape(terms * 8, 14))
+    coefficients = np.tensordot(fit, composed, axes=(1, 0))
+    sizes = np.abs(coefficients * scale).max(axis=(1, 2))
+    tail = np.cumsum(sizes[::-1])[::-1]  # tail[j]: the sum of the terms from j on
+    kept = max(1, int(np.count_nonzero(tail >= PART_MAP_TOLERANCE * sizes.max())))
+    return np.arange(kept, dtype=float), np.ascontiguousarray(coefficients[:kept].reshape(kept * 8, 14))
 
 
 def _foh_gains_grid(eigenvalues: np.ndarray, steps: np.ndarray):
