@@ -174,7 +174,11 @@ def _laws(vehicle: Vehicle) -> tuple[_AxleLaw, _AxleLaw]:
 
 
 def _switches(vehicle: Vehicle, controller=None) -> _SwitchTable:
-    """The car's switching table (:class:`_SwitchTable`) with the controller's rows after its own (all affine)."""
+    """The car's switching table (:class:`_SwitchTable`) with the controller's rows after its own (all affine), kept (:func:`_kept`)."""
+    return _kept(_TABLES, vehicle, controller, None, lambda: _switch_table_with(vehicle, controller))
+
+
+def _switch_table_with(vehicle: Vehicle, controller) -> _SwitchTable:
     table = _car(vehicle)[1]
     extra = [] if controller is None else controller.switch_rows(vehicle)
     if not extra:
@@ -357,13 +361,17 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     inputs = np.column_stack([u, np.ones(n)])
     slopes = np.diff(u, axis=0) @ table.road.T  # (n - 1, s): the road part's change over each step
     regimes: dict = {}
+    known = _kept(_PATTERNS, vehicle, controller, None, dict)  # pattern -> (regime key, pattern repeated), kept between rides
 
     def regime(pattern: tuple) -> tuple[Regime, np.ndarray]:
         """The regime of a sign pattern (a tuple), and the pattern repeated for MAX_BLOCK samples (to test whole blocks against)."""
         found = regimes.get(pattern)
         if found is None:
-            signs = np.array(pattern, dtype=bool)
-            found = regimes[pattern] = (_regime(vehicle, controller, table, signs, dt), np.tile(signs, MAX_BLOCK))
+            key_and_signs = known.get(pattern)
+            if key_and_signs is None:
+                signs = np.array(pattern, dtype=bool)
+                key_and_signs = known[pattern] = (_key(vehicle, controller, table, signs), np.tile(signs, MAX_BLOCK))
+            found = regimes[pattern] = (_regime(vehicle, controller, table, key_and_signs[0], dt), key_and_signs[1])
         return found
 
     # A block from sample k multiplies [x_k, u_k, u_{k+1}, ..]: the inputs flat, with room for 8 numbers before
@@ -435,18 +443,19 @@ def _kept(cache: dict, vehicle: Vehicle, controller, key, make):
     return cached[1]
 
 
-def _regime(vehicle: Vehicle, controller, table: _SwitchTable, pattern: np.ndarray, dt: float) -> Regime:
-    """The regime of sign pattern ``pattern`` with step ``dt``, kept per car and controller (:func:`_kept`).
+def _regime(vehicle: Vehicle, controller, table: _SwitchTable, key: tuple, dt: float) -> Regime:
+    """The regime ``key`` (:func:`_key`) with step ``dt``, kept per car and controller (:func:`_kept`).
 
-    Kept by the regime's key, not the pattern: the rows of a semi-active law give several
+    Kept by the regime's key, not its sign pattern: the rows of a semi-active law give several
     patterns for one regime.
     """
-    key = _key(vehicle, controller, table, pattern)
     return _kept(_REGIMES, vehicle, controller, (dt, key), lambda: Regime(*_system(vehicle, key, controller), dt, table.state,
                                                                              np.column_stack([table.road, table.constant])))
 
 
 _SYSTEMS: dict = {}
+_TABLES: dict = {}
+_PATTERNS: dict = {}
 
 
 def _system(vehicle: Vehicle, key: tuple, controller=None):
