@@ -60,7 +60,7 @@ import numpy as np
 from .model import matrices
 from .outputs import output_map, row
 from .parameters import Axle, Vehicle
-from .regimes import MAX_BLOCK, Regime, hermite_root
+from .regimes import MAX_BLOCK, Regime, hermite_root, virtual_start
 from .statics import static_deflection
 
 __all__ = ["AxleForces", "regime_of", "regimes_of", "integrate", "ride_outputs", "axle_forces", "rates"]
@@ -350,7 +350,7 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     See the module docstring for the method. The road is linear between samples. Runs
     of samples in one regime are propagated a block at a time (:meth:`vdm.regimes.Regime.ahead`,
     blocks that double while the regime holds). At the first sample where a switching
-    value has changed sign, the crossing is located within its step (:func:`_switch`),
+    value has changed sign, the crossing is located within its step (:func:`_crossing`),
     and the new regime carries on from a *virtual start*: the state at the step's start
     from which the new regime passes through the state at the crossing (the old regime's
     exact one there, propagated back in the new regime). The next block is then taken
@@ -361,6 +361,7 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     inputs = np.column_stack([u, np.ones(n)])
     slopes = np.diff(u, axis=0) @ table.road.T  # (n - 1, s): the road part's change over each step
     regimes: dict = {}
+    transitions: dict = {}  # (pattern, new pattern) -> (new regime, its pattern repeated, the switch map between them)
     known = _kept(_PATTERNS, vehicle, controller, None, dict)  # pattern -> (regime key, pattern repeated), kept between rides
 
     def regime(pattern: tuple) -> tuple[Regime, np.ndarray]:
@@ -408,9 +409,15 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
         else:
             lifted[3 * k:3 * k + 8] = ahead[8 * stay:8 * (stay + 1)]
             rates = values + count * (m + 1) + count * stay
-            x, pattern, valid_from, (law, signs) = _switch(law, regime, lifted[3 * k:3 * k + 14], slopes[k].tolist(),
-                                                           ahead[values + count * stay:values + count * (stay + 2)].tolist(),
-                                                           ahead[rates:rates + 2 * count].tolist(), pattern, valid_from)
+            new_pattern, valid_from = _crossing(pattern, valid_from, slopes[k].tolist(), ahead[values + count * stay:values + count * (stay + 2)].tolist(),
+                                                ahead[rates:rates + 2 * count].tolist())
+            found = transitions.get((pattern, new_pattern))
+            if found is None:
+                new = regime(new_pattern)
+                found = transitions[(pattern, new_pattern)] = (*new, law.switch_map(new[0]))
+            x = virtual_start(found[2], lifted[3 * k:3 * k + 14], valid_from) if found[2] is not None else \
+                law.virtual_start(found[0], lifted[3 * k:3 * k + 14], valid_from)
+            law, signs, pattern = found[0], found[1], new_pattern
             continue
         law, signs = regime(pattern)
     return states
@@ -479,26 +486,22 @@ SIMULTANEOUS = 1e-9
 """Switching values whose crossings are this close (as fractions of a step) change the regime together."""
 
 
-def _switch(law: Regime, regime, lifted: np.ndarray, slopes: list, values: list, rates: list, pattern: tuple, valid_from: float):
-    """Locate the first crossing in step ``k`` after ``valid_from``; ``(virtual start, pattern, crossing, regime(pattern))`` of the new regime.
+def _crossing(pattern: tuple, valid_from: float, slopes: list, values: list, rates: list) -> tuple[tuple, float]:
+    """The first crossing in a step after ``valid_from``: ``(the new sign pattern, the crossing's fraction of the step)``.
 
-    ``lifted``: ``[x_k, u_k, u_{k+1}]``, ``x_k`` the (virtual) start of the step on the path of ``law``, the regime of ``pattern``;
-    ``values``, ``rates``: the switching values and their step rates (without the road part's ``slopes``)
-    at the step's start then its end (lists of 2 s, from :meth:`vdm.regimes.Regime.ahead`). Each
-    value that changed sign is located on the cubic Hermite interpolant of its exact path
-    over the step (:func:`vdm.regimes.hermite_root`), the earliest wins; the old regime's
-    exact state there is propagated back to the step's start in the new regime
-    (:meth:`vdm.regimes.Regime.virtual_start`). Python floats throughout: a few rows, where
-    numpy's calls would cost more than the arithmetic.
+    ``values``, ``rates``: the switching values and their step rates (without the road part's
+    ``slopes``) at the step's start then its end (lists of 2 s, from :meth:`vdm.regimes.Regime.ahead`),
+    on the path of the regime of ``pattern``. Each value that changed sign is located on the
+    cubic Hermite interpolant of its exact path over the step (:func:`vdm.regimes.hermite_root`),
+    the earliest wins, and values that cross with it change together. Python floats throughout:
+    a few rows, where numpy's calls would cost more than the arithmetic.
     """
     count = len(pattern)
-    roots = [(hermite_root(values[i], rates[i] + slopes[i], values[count + i], rates[count + i] + slopes[i], after=valid_from), i)
+    roots = [(hermite_root(values[i], rates[i] + slopes[i], values[count + i], rates[count + i] + slopes[i], valid_from), i)
              for i, was in enumerate(pattern) if (values[count + i] > 0) != was]
     first = min(roots)[0]
     changed = list(pattern)
     for t, i in roots:
         if t - first <= SIMULTANEOUS:  # values that cross together (a semi-active law's rows all vanish with the rate)
             changed[i] = not changed[i]
-    pattern = tuple(changed)
-    new = regime(pattern)
-    return law.virtual_start(new[0], lifted, first), pattern, first, new
+    return tuple(changed), first

@@ -25,7 +25,7 @@ import numpy as np
 from .discrete import _G2_SERIES, discretise_foh, foh_gains
 from .model import MODAL_CONDITION_LIMIT
 
-__all__ = ["Regime", "hermite_root", "MAX_BLOCK"]
+__all__ = ["Regime", "hermite_root", "virtual_start", "MAX_BLOCK"]
 
 MAX_BLOCK = 16
 """Most steps propagated at once (per regime: ``Phi^1 .. Phi^MAX_BLOCK`` and the (8 J, 3 (J + 1)) input matrix, J = MAX_BLOCK)."""
@@ -160,21 +160,27 @@ class Regime:
     def virtual_start(self, new: "Regime", lifted: np.ndarray, fraction: float) -> np.ndarray:
         """From ``lifted = [x, u_k, u_{k+1}]`` (14), this regime's path to ``fraction`` of step ``k``, then back to its start in ``new``.
 
-        The same as ``new.part(self.part(x, inputs, k, 0, fraction), inputs, k, fraction, 0)``.
-        Where both regimes have polynomial part maps (:meth:`part_maps`), their composition,
-        a polynomial of the sum of their degrees, is kept per pair of regimes (interpolated
-        at that many Chebyshev points, so exactly): a switch is then one product and one sum.
+        The same as ``new.part(self.part(x, inputs, k, 0, fraction), inputs, k, fraction, 0)``:
+        by :meth:`switch_map` where there is one, else in those two exact part steps.
+        """
+        composed = self.switch_map(new)
+        if composed is None:  # a map that needs too many terms (a very stiff stop): exact, in two part steps
+            x, inputs = lifted[:8], lifted[8:].reshape(2, 3)
+            return new.part(self.part(x, inputs, 0, 0.0, fraction), inputs, 0, fraction, 0.0)
+        return virtual_start(composed, lifted, fraction)
+
+    def switch_map(self, new: "Regime"):
+        """The virtual start into ``new`` as a polynomial of the crossing's fraction: ``(degrees, stack)`` for :func:`virtual_start`.
+
+        Where both regimes have polynomial part maps (:meth:`part_maps`), their composition, a
+        polynomial of the sum of their degrees, interpolated at that many Chebyshev points (so
+        exactly) and kept per pair of regimes: a switch is then one product and one sum.
+        ``None`` where either has no polynomial map.
         """
         pair = self._pairs.get(id(new))
         if pair is None or pair[0] is not new:
             pair = self._pairs[id(new)] = (new, _composed(self.part_maps(), new.part_maps(), self._scale()))
-        composed = pair[1]
-        if composed is None:  # a map that needs too many terms (a very stiff stop): exact, in two part steps
-            x, inputs = lifted[:8], lifted[8:].reshape(2, 3)
-            return new.part(self.part(x, inputs, 0, 0.0, fraction), inputs, 0, fraction, 0.0)
-        degrees, stack = composed
-        chebyshev = np.cos(degrees * math.acos(2.0 * fraction - 1.0))  # T_j(2 f - 1), f in [0, 1]
-        return chebyshev.dot(stack.dot(lifted).reshape(degrees.size, 8))
+        return pair[1]
 
     def part_map(self, start: np.ndarray, end: np.ndarray) -> np.ndarray:
         """The part step's matrices (m, 8, 14) from ``start`` to ``end`` (fractions of a step, arrays (m,)).
@@ -296,6 +302,12 @@ def _smallest_quadratic_root(a: float, b: float, c: float, limit: float) -> floa
             roots = [q / a] + ([c / q] if q != 0.0 else [])
     inside = [s for s in roots if 0.0 < s <= limit]
     return min(inside) if inside else limit
+
+
+def virtual_start(switch_map: tuple, lifted: np.ndarray, fraction: float) -> np.ndarray:
+    """The virtual start ``sum_j T_j(2 f - 1) C_j lifted`` of a :meth:`Regime.switch_map` at the crossing's fraction ``f`` in [0, 1]."""
+    degrees, stack = switch_map
+    return np.cos(degrees * math.acos(2.0 * fraction - 1.0)).dot(stack.dot(lifted).reshape(degrees.size, 8))
 
 
 @functools.lru_cache(maxsize=None)
