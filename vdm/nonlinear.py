@@ -276,16 +276,20 @@ def regimes_of(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controll
     """The samples of a ride grouped by regime: ``{key: sample indices}``.
 
     The regime of a sample is set by the signs of its switching values: each sample's
-    pattern is read as the bits of an integer, and each distinct pattern keyed once.
+    pattern is read as the bits of an integer, the samples sorted by it, and each distinct
+    pattern keyed once (as :func:`integrate` keys them, and from the same kept table).
     """
     table = _switches(vehicle, controller)
     positive = table.values(states, roads) > 0  # (n, s)
     codes = positive @ (1 << np.arange(positive.shape[1], dtype=np.int64))
+    order = np.argsort(codes, kind="stable")
+    starts = np.concatenate([[0], np.flatnonzero(np.diff(codes[order])) + 1])
+    known = _kept(_PATTERNS, vehicle, controller, None, dict)
     groups: dict = {}
-    _, first, inverse = np.unique(codes, return_index=True, return_inverse=True)
-    for p, sample in enumerate(first):
-        samples = np.flatnonzero(inverse == p)
-        key = _key(vehicle, controller, table, positive[sample])
+    for samples in np.split(order, starts[1:]):
+        pattern = positive[samples[0]]
+        found = known.get(tuple(pattern.tolist()))
+        key = found[0] if found is not None else _key(vehicle, controller, table, pattern)
         groups[key] = np.concatenate([groups[key], samples]) if key in groups else samples
     return groups
 
@@ -359,7 +363,7 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     table = _switches(vehicle, controller)
     n, count = u.shape[0], table.constant.size
     inputs = np.column_stack([u, np.ones(n)])
-    slopes = np.diff(u, axis=0) @ table.road.T  # (n - 1, s): the road part's change over each step
+    slopes = (np.diff(u, axis=0) @ table.road.T).tolist()  # (n - 1) lists of s: the road part's change over each step
     regimes: dict = {}
     transitions: dict = {}  # (pattern, new pattern) -> (new regime, its pattern repeated, the switch map between them)
     known = _kept(_PATTERNS, vehicle, controller, None, dict)  # pattern -> (regime key, pattern repeated), kept between rides
@@ -409,7 +413,7 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
         else:
             lifted[3 * k:3 * k + 8] = ahead[8 * stay:8 * (stay + 1)]
             rates = values + count * (m + 1) + count * stay
-            new_pattern, valid_from = _crossing(pattern, valid_from, slopes[k].tolist(), ahead[values + count * stay:values + count * (stay + 2)].tolist(),
+            new_pattern, valid_from = _crossing(pattern, valid_from, slopes[k], ahead[values + count * stay:values + count * (stay + 2)].tolist(),
                                                 ahead[rates:rates + 2 * count].tolist())
             found = transitions.get((pattern, new_pattern))
             if found is None:

@@ -175,7 +175,7 @@ class Regime:
         Where both regimes have polynomial part maps (:meth:`part_maps`), their composition, a
         polynomial of the sum of their degrees, interpolated at that many Chebyshev points (so
         exactly) and kept per pair of regimes: a switch is then one product and one sum.
-        ``None`` where either has no polynomial map.
+        Kept in powers of the fraction. ``None`` where either has no polynomial map.
         """
         pair = self._pairs.get(id(new))
         if pair is None or pair[0] is not new:
@@ -305,9 +305,17 @@ def _smallest_quadratic_root(a: float, b: float, c: float, limit: float) -> floa
 
 
 def virtual_start(switch_map: tuple, lifted: np.ndarray, fraction: float) -> np.ndarray:
-    """The virtual start ``sum_j T_j(2 f - 1) C_j lifted`` of a :meth:`Regime.switch_map` at the crossing's fraction ``f`` in [0, 1]."""
+    """The virtual start ``sum_j f^j P_j lifted`` of a :meth:`Regime.switch_map` at the crossing's fraction ``f`` in [0, 1]."""
     degrees, stack = switch_map
-    return np.cos(degrees * math.acos(2.0 * fraction - 1.0)).dot(stack.dot(lifted).reshape(degrees.size, 8))
+    return (fraction ** degrees).dot(stack.dot(lifted).reshape(degrees.size, 8))
+
+
+@functools.lru_cache(maxsize=None)
+def _chebyshev_to_powers(terms: int) -> np.ndarray:
+    """(terms, terms): row j holds the coefficients of ``T_j(2 f - 1)`` in powers of ``f`` (integers)."""
+    from numpy.polynomial import Chebyshev, Polynomial
+
+    return np.array([np.pad(Chebyshev.basis(j, domain=[0.0, 1.0]).convert(kind=Polynomial).coef, (0, terms - j - 1)) for j in range(terms)])
 
 
 @functools.lru_cache(maxsize=None)
@@ -347,7 +355,10 @@ def _composed(maps, new_maps, scale: np.ndarray):
     sizes = np.abs(coefficients * scale).max(axis=(1, 2))
     tail = np.cumsum(sizes[::-1])[::-1]  # tail[j]: the sum of the terms from j on
     kept = max(1, int(np.count_nonzero(tail >= PART_MAP_TOLERANCE * sizes.max())))
-    return np.arange(kept, dtype=float), np.ascontiguousarray(coefficients[:kept].reshape(kept * 8, 14))
+    # in powers of f (one power per term to evaluate, not a cosine): the change of basis has entries up to
+    # about 6^j for T_j, but the j-th coefficient falls faster than that, so no digits are lost
+    powers = np.tensordot(_chebyshev_to_powers(kept), coefficients[:kept], axes=(0, 0))
+    return np.arange(kept, dtype=float), np.ascontiguousarray(powers.reshape(kept * 8, 14))
 
 
 def _foh_gains_grid(eigenvalues: np.ndarray, steps: np.ndarray):
