@@ -283,7 +283,7 @@ def hermite_root(at_start: float, rate_start: float, at_end: float, rate_end: fl
         guess = t - value / slope if slope != 0.0 else -1.0
         if not low < guess < high:
             guess = 0.5 * (low + high)
-        if abs(guess - t) <= 1e-14:
+        elif abs(guess - t) <= 1e-9:  # Newton's next step would be about (1e-9)^2 times p'' / p'
             return guess
         t = guess
     return t
