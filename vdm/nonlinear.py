@@ -363,7 +363,8 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     table = _switches(vehicle, controller)
     n, count = u.shape[0], table.constant.size
     inputs = np.column_stack([u, np.ones(n)])
-    slopes = (np.diff(u, axis=0) @ table.road.T).tolist()  # (n - 1) lists of s: the road part's change over each step
+    slopes = np.diff(u, axis=0) @ table.road.T  # (n - 1, s): the road part's change over each step
+    no_slopes = [0.0] * count if not table.road.any() else None  # (no value with a road part: a controller's rows alone)
     regimes: dict = {}
     transitions: dict = {}  # (pattern, new pattern) -> (new regime, its pattern repeated, the switch map between them)
     known = _kept(_PATTERNS, vehicle, controller, None, dict)  # pattern -> (regime key, pattern repeated), kept between rides
@@ -413,7 +414,7 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
         else:
             lifted[3 * k:3 * k + 8] = ahead[8 * stay:8 * (stay + 1)]
             rates = values + count * (m + 1) + count * stay
-            new_pattern, valid_from = _crossing(pattern, valid_from, slopes[k], ahead[values + count * stay:values + count * (stay + 2)].tolist(),
+            new_pattern, valid_from = _crossing(pattern, valid_from, no_slopes or slopes[k].tolist(), ahead[values + count * stay:values + count * (stay + 2)].tolist(),
                                                 ahead[rates:rates + 2 * count].tolist())
             found = transitions.get((pattern, new_pattern))
             if found is None:
