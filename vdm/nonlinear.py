@@ -392,8 +392,9 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     switched_at, switches = -1, 0
     while k < n - 1:
         m = min(block, n - 1 - k)
-        lifted[3 * k:3 * k + 8] = x
-        ahead = law.ahead(lifted[3 * k:3 * k + 11 + 3 * m])  # samples k .. k+m if the regime holds: states, switching values, their rates
+        if x is not None:  # (after a switch the virtual start is already there)
+            lifted[3 * k:3 * k + 8] = x
+        ahead = law.ahead(lifted[3 * k:3 * k + 11 + 3 * m], m)  # samples k .. k+m if the regime holds: states, switching values, their rates
         values = 8 * (m + 1)  # where the block's switching values start (sample k's), then their rates at values + count (m + 1)
         flipped = (ahead[values + count:values + count * (m + 1)] > 0.0) != signs[:count * m]  # samples k+1 .. k+m
         first = int(flipped.argmax()) if count else 0  # the first value (sample by sample) that has changed sign, if any
@@ -420,8 +421,11 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
             if found is None:
                 new = regime(new_pattern)
                 found = transitions[(pattern, new_pattern)] = (*new, law.switch_map(new[0]))
-            x = virtual_start(found[2], lifted[3 * k:3 * k + 14], valid_from) if found[2] is not None else \
-                law.virtual_start(found[0], lifted[3 * k:3 * k + 14], valid_from)
+            if found[2] is not None:  # the virtual start written in place of the old state, for the next block
+                virtual_start(found[2], lifted[3 * k:3 * k + 14], valid_from, out=lifted[3 * k:3 * k + 8])
+                x = None
+            else:
+                x = law.virtual_start(found[0], lifted[3 * k:3 * k + 14], valid_from)
             law, signs, pattern = found[0], found[1], new_pattern
             continue
         law, signs = regime(pattern)

@@ -99,21 +99,20 @@ class Regime:
         blocks = lags[_INPUT_LAG] * _INPUT_USED  # (J, J + 1, 8, 3): row block j (sample k+j+1), input l (u_{k+l})
         blocks[:, 0] = with_first[:MAX_BLOCK]
         self.response = blocks.transpose(0, 2, 1, 3).reshape(8 * MAX_BLOCK, 3 * (MAX_BLOCK + 1))
-        self._blocks: dict = {}
+        self._blocks: list = [None] * (MAX_BLOCK + 1)  # the matrix of ahead() per number of steps, built when first used
         self._pairs: dict = {}
         self._maps = None
         self._part_terms = None
 
-    def ahead(self, lifted: np.ndarray) -> np.ndarray:
-        """Samples ``k .. k + m`` (m <= MAX_BLOCK) from ``lifted = [x_k, u_k, .., u_{k+m}]`` (8 + 3 (m + 1)), one product.
+    def ahead(self, lifted: np.ndarray, steps: int) -> np.ndarray:
+        """Samples ``k .. k + m`` (m = ``steps`` <= MAX_BLOCK) from ``lifted = [x_k, u_k, .., u_{k+m}]`` (8 + 3 (m + 1)), one product.
 
         Returns, flat and in this order (each part contiguous, sample by sample): the states
         (8 (m + 1); the first is ``x_k`` itself), the switching values ``W x + S [u, 1]``
         (s (m + 1)) and their step rates ``dt (W A x + W B [u, 1])`` (s (m + 1); the caller adds
         the road part's change over the step, ``S`` times the road's).
         """
-        steps = (lifted.size - 8) // 3 - 1
-        matrix = self._blocks.get(steps)
+        matrix = self._blocks[steps]
         if matrix is None:
             matrix = self._blocks[steps] = self._block(steps)
         return matrix.dot(lifted)  # (ndarray.dot: less overhead than @ for one matrix-vector product)
@@ -304,10 +303,10 @@ def _smallest_quadratic_root(a: float, b: float, c: float, limit: float) -> floa
     return min(inside) if inside else limit
 
 
-def virtual_start(switch_map: tuple, lifted: np.ndarray, fraction: float) -> np.ndarray:
-    """The virtual start ``sum_j f^j P_j lifted`` of a :meth:`Regime.switch_map` at the crossing's fraction ``f`` in [0, 1]."""
+def virtual_start(switch_map: tuple, lifted: np.ndarray, fraction: float, out: np.ndarray | None = None) -> np.ndarray:
+    """The virtual start ``sum_j f^j P_j lifted`` of a :meth:`Regime.switch_map` at the crossing's fraction ``f`` in [0, 1] (into ``out``, if given)."""
     degrees, stack = switch_map
-    return (fraction ** degrees).dot(stack.dot(lifted).reshape(degrees.size, 8))
+    return np.dot(fraction ** degrees, stack.dot(lifted).reshape(degrees.size, 8), out=out)
 
 
 @functools.lru_cache(maxsize=None)
