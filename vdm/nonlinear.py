@@ -366,7 +366,6 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     slopes = np.diff(u, axis=0) @ table.road.T  # (n - 1, s): the road part's change over each step
     no_slopes = [0.0] * count if not table.road.any() else None  # (no value with a road part: a controller's rows alone)
     regimes: dict = {}
-    transitions: dict = {}  # (pattern, new pattern) -> (new regime, its pattern repeated, the switch map between them)
     known = _kept(_PATTERNS, vehicle, controller, None, dict)  # pattern -> (regime key, pattern repeated), kept between rides
 
     def regime(pattern: tuple) -> tuple[Regime, np.ndarray]:
@@ -417,10 +416,10 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
             rates = values + count * (m + 1) + count * stay
             new_pattern, valid_from = _crossing(pattern, valid_from, no_slopes or slopes[k].tolist(), ahead[values + count * stay:values + count * (stay + 2)].tolist(),
                                                 ahead[rates:rates + 2 * count].tolist())
-            found = transitions.get((pattern, new_pattern))
+            found = law.transitions.get((pattern, new_pattern))
             if found is None:
                 new = regime(new_pattern)
-                found = transitions[(pattern, new_pattern)] = (*new, law.switch_map(new[0]))
+                found = law.transitions[(pattern, new_pattern)] = (*new, law.switch_map(new[0]))
             if found[2] is not None:  # the virtual start written in place of the old state, for the next block
                 virtual_start(found[2], lifted[3 * k:3 * k + 14], valid_from, out=lifted[3 * k:3 * k + 8])
                 x = None

@@ -102,6 +102,8 @@ class Regime:
         self._blocks: list = [None] * (MAX_BLOCK + 1)  # the matrix of ahead() per number of steps, built when first used
         self._pairs: dict = {}
         self._maps = None
+        self.transitions: dict = {}
+        """For :func:`vdm.nonlinear.integrate`: (sign pattern, new sign pattern) -> (new regime, its pattern repeated, :meth:`switch_map`)."""
         self._part_terms = None
 
     def ahead(self, lifted: np.ndarray, steps: int) -> np.ndarray:
