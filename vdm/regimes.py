@@ -230,7 +230,7 @@ class Regime:
             while terms <= MAX_PART_MAP_DEGREE:
                 nodes, fit = _chebyshev_fit(terms)
                 both = self.part_map(np.concatenate([0.0 * nodes, nodes]), np.concatenate([nodes, 0.0 * nodes]))  # forward, then back
-                maps = [np.tensordot(fit, both[:terms], axes=(1, 0)), np.tensordot(fit, both[terms:], axes=(1, 0))]
+                maps = [_along_first(fit, both[:terms]), _along_first(fit, both[terms:])]
                 tail = max(np.abs(m[-2:] * scale).max() / np.abs(m * scale).max() for m in maps)
                 if tail < PART_MAP_TOLERANCE:
                     self._maps = (terms, *maps)
@@ -319,6 +319,11 @@ def _chebyshev_to_powers(terms: int) -> np.ndarray:
     return np.array([np.pad(Chebyshev.basis(j, domain=[0.0, 1.0]).convert(kind=Polynomial).coef, (0, terms - j - 1)) for j in range(terms)])
 
 
+def _along_first(matrix: np.ndarray, stack: np.ndarray) -> np.ndarray:
+    """``matrix`` (a, b) applied along the first axis of ``stack`` (b, ...): (a, ...), one product (``tensordot`` costs more here)."""
+    return (matrix @ stack.reshape(stack.shape[0], -1)).reshape(matrix.shape[0], *stack.shape[1:])
+
+
 @functools.lru_cache(maxsize=None)
 def _chebyshev_fit(terms: int):
     """Chebyshev points of the first kind on [0, 1] (as fractions ``f``) and the matrix from values there to coefficients."""
@@ -348,17 +353,17 @@ def _composed(maps, new_maps, scale: np.ndarray):
         return None
     terms = maps[0] + new_maps[0] - 1  # a product of polynomials of degrees a - 1 and b - 1
     _, fit = _chebyshev_fit(terms)
-    forward = np.tensordot(_chebyshev_at_nodes(maps[0], terms), maps[1], axes=(1, 0))  # (terms, 8, 14) at the nodes
-    backward = np.tensordot(_chebyshev_at_nodes(new_maps[0], terms), new_maps[2], axes=(1, 0))
+    forward = _along_first(_chebyshev_at_nodes(maps[0], terms), maps[1])  # (terms, 8, 14) at the nodes
+    backward = _along_first(_chebyshev_at_nodes(new_maps[0], terms), new_maps[2])
     composed = backward[:, :, :8] @ forward
     composed[:, :, 8:] += backward[:, :, 8:]
-    coefficients = np.tensordot(fit, composed, axes=(1, 0))
+    coefficients = _along_first(fit, composed)
     sizes = np.abs(coefficients * scale).max(axis=(1, 2))
     tail = np.cumsum(sizes[::-1])[::-1]  # tail[j]: the sum of the terms from j on
     kept = max(1, int(np.count_nonzero(tail >= PART_MAP_TOLERANCE * sizes.max())))
     # in powers of f (one power per term to evaluate, not a cosine): the change of basis has entries up to
     # about 6^j for T_j, but the j-th coefficient falls faster than that, so no digits are lost
-    powers = np.tensordot(_chebyshev_to_powers(kept), coefficients[:kept], axes=(0, 0))
+    powers = _along_first(_chebyshev_to_powers(kept).T, coefficients[:kept])
     return np.arange(kept, dtype=float), np.ascontiguousarray(powers.reshape(kept * 8, 14))
 
 
