@@ -120,16 +120,26 @@ class Regime:
         return matrix.dot(lifted)  # (ndarray.dot: less overhead than @ for one matrix-vector product)
 
     def _block(self, steps: int) -> np.ndarray:
-        """The matrix of :meth:`ahead`: ((steps + 1) (8 + 2 s), 8 + 3 (steps + 1))."""
-        size, count = 8 * steps, self.switch_rows.shape[0]
-        propagate = np.vstack([np.hstack([np.eye(8), np.zeros((8, 3 * (steps + 1)))]),  # sample k: x itself
-                               np.hstack([self.powers[:size], self.response[:size, :3 * (steps + 1)]])]).reshape(steps + 1, 8, -1)
+        """The matrix of :meth:`ahead`: ((steps + 1) (8 + 2 s), 8 + 3 (steps + 1)); a shorter block is the full one's rows and columns for its samples."""
+        count = self.switch_rows.shape[0]
+        if steps < MAX_BLOCK:
+            full = self._blocks[MAX_BLOCK]
+            if full is None:
+                full = self._blocks[MAX_BLOCK] = self._block(MAX_BLOCK)
+            samples = MAX_BLOCK + 1
+            rows = np.concatenate([np.arange(8 * (steps + 1)), 8 * samples + np.arange(count * (steps + 1)),
+                                   (8 + count) * samples + np.arange(count * (steps + 1))])
+            return np.ascontiguousarray(full[rows, :8 + 3 * (steps + 1)])  # (a later input never reaches an earlier sample)
+        size, columns = 8 * steps, 8 + 3 * (steps + 1)
+        propagate = np.empty((steps + 1, 8, columns))
+        propagate[0, :, :8], propagate[0, :, 8:] = np.eye(8), 0.0  # sample k: x itself
+        propagate[1:, :, :8] = self.powers[:size].reshape(steps, 8, 8)
+        propagate[1:, :, 8:] = self.response[:size].reshape(steps, 8, -1)
         values, rates = self.switch_rows @ propagate, self.step_rate_rows @ propagate  # (steps + 1, s, 8 + 3 (steps + 1))
         sample = np.arange(steps + 1)[:, None]  # their input parts from the input at their own sample (columns 8 + 3 j ..)
         own = 8 + 3 * sample + np.arange(3)
         values[sample, :, own] += self.switch_inputs.T  # (steps + 1, 3, s) by advanced indexing
         rates[sample, :, own] += self.step_rate_inputs.T
-        columns = 8 + 3 * (steps + 1)
         return np.vstack([propagate.reshape(8 * (steps + 1), columns), values.reshape(count * (steps + 1), columns), rates.reshape(count * (steps + 1), columns)])
 
     def part(self, x: np.ndarray, inputs: np.ndarray, k: int, start: float, end: float) -> np.ndarray:
@@ -209,8 +219,7 @@ class Regime:
 
     def _scale(self) -> np.ndarray:
         """(8, 14): a part map's entries made comparable (rows: velocities in metres per step; columns: per metre of the state's, per unit input)."""
-        rows = np.repeat([1.0, self.dt], 4)
-        return rows[:, None] / np.concatenate([rows, np.ones(6)])[None, :]
+        return _map_scale(self.dt)
 
     def part_maps(self):
         """``(terms, forward, backward)``: the part steps from the step's start to fraction ``f``, and back, as polynomials in ``f``.
@@ -313,10 +322,19 @@ def virtual_start(switch_map: tuple, lifted: np.ndarray, fraction: float, out: n
 
 @functools.lru_cache(maxsize=None)
 def _chebyshev_to_powers(terms: int) -> np.ndarray:
-    """(terms, terms): row j holds the coefficients of ``T_j(2 f - 1)`` in powers of ``f`` (integers)."""
-    from numpy.polynomial import Chebyshev, Polynomial
+    """(terms, terms): row j holds the coefficients of ``T_j(2 f - 1)`` in powers of ``f`` (integers, by the recurrence)."""
+    rows = np.zeros((max(terms, 2), max(terms, 2)))
+    rows[0, 0], rows[1, :2] = 1.0, (-1.0, 2.0)  # T_0 = 1, T_1 = 2 f - 1
+    for j in range(1, terms - 1):  # T_{j+1} = 2 (2 f - 1) T_j - T_{j-1}
+        rows[j + 1, 1:] = 4.0 * rows[j, :-1]
+        rows[j + 1] += -2.0 * rows[j] - rows[j - 1]
+    return rows[:terms, :terms]
 
-    return np.array([np.pad(Chebyshev.basis(j, domain=[0.0, 1.0]).convert(kind=Polynomial).coef, (0, terms - j - 1)) for j in range(terms)])
+
+@functools.lru_cache(maxsize=None)
+def _map_scale(dt: float) -> np.ndarray:
+    rows = np.repeat([1.0, dt], 4)
+    return rows[:, None] / np.concatenate([rows, np.ones(6)])[None, :]
 
 
 def _along_first(matrix: np.ndarray, stack: np.ndarray) -> np.ndarray:
