@@ -366,16 +366,16 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     slopes = np.diff(u, axis=0) @ table.road.T  # (n - 1, s): the road part's change over each step
     no_slopes = [0.0] * count if not table.road.any() else None  # (no value with a road part: a controller's rows alone)
     regimes: dict = {}
-    known = _kept(_PATTERNS, vehicle, controller, None, dict)  # pattern -> (regime key, pattern repeated), kept between rides
+    known = _kept(_PATTERNS, vehicle, controller, None, dict)  # pattern -> (regime key, pattern repeated as an integer), kept between rides
 
-    def regime(pattern: tuple) -> tuple[Regime, np.ndarray]:
-        """The regime of a sign pattern (a tuple), and the pattern repeated for MAX_BLOCK samples (to test whole blocks against)."""
+    def regime(pattern: tuple) -> tuple[Regime, int]:
+        """The regime of a sign pattern (a tuple), and the pattern repeated for MAX_BLOCK samples as the bytes of an integer (see below)."""
         found = regimes.get(pattern)
         if found is None:
             key_and_signs = known.get(pattern)
             if key_and_signs is None:
                 signs = np.array(pattern, dtype=bool)
-                key_and_signs = known[pattern] = (_key(vehicle, controller, table, signs), np.tile(signs, MAX_BLOCK))
+                key_and_signs = known[pattern] = (_key(vehicle, controller, table, signs), int.from_bytes(np.tile(signs, MAX_BLOCK).tobytes(), "little"))
             found = regimes[pattern] = (_regime(vehicle, controller, table, key_and_signs[0], dt), key_and_signs[1])
         return found
 
@@ -387,6 +387,10 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     flat = states.reshape(-1)  # sample j's state at 8 j .. 8 j + 8
     pattern = tuple((table.values(x, u[0]) > 0).tolist())
     law, signs = regime(pattern)
+    # A block's sign test: its values' signs (one byte each, 0 or 1) read as one integer and compared with the
+    # pattern's by exclusive or; the lowest set bit is the first value that has changed sign. (Two numpy calls
+    # fewer than comparing arrays, for the same answer.)
+    samples_mask = [(1 << (8 * count * j)) - 1 for j in range(MAX_BLOCK + 1)]
     k, block, valid_from = 0, FIRST_BLOCK, 0.0  # x: the state at sample k on law's path, which holds from valid_from of step k
     switched_at, switches = -1, 0
     while k < n - 1:
@@ -395,12 +399,12 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
             lifted[3 * k:3 * k + 8] = x
         ahead = law.ahead(lifted[3 * k:3 * k + 11 + 3 * m], m)  # samples k .. k+m if the regime holds: states, switching values, their rates
         values = 8 * (m + 1)  # where the block's switching values start (sample k's), then their rates at values + count (m + 1)
-        flipped = (ahead[values + count:values + count * (m + 1)] > 0.0) != signs[:count * m]  # samples k+1 .. k+m
-        first = int(flipped.argmax()) if count else 0  # the first value (sample by sample) that has changed sign, if any
-        if not count or not flipped[first]:  # (no switching values: an active car without a force limit)
+        flipped = int.from_bytes((ahead[values + count:values + count * (m + 1)] > 0.0).tobytes(), "little") ^ (signs & samples_mask[m])
+        if not flipped:  # no value has changed sign at samples k+1 .. k+m (or there are none: an active car without a force limit)
             flat[8 * (k + 1):8 * (k + m + 1)] = ahead[8:values]
             x, k, valid_from, block = ahead[8 * m:values], k + m, 0.0, min(2 * block, MAX_BLOCK)
             continue
+        first = ((flipped & -flipped).bit_length() - 1) >> 3  # the first value (sample by sample) that has changed sign
         stay = first // count  # samples k+1 .. k+stay hold; the value changed sign in step k+stay
         if stay:
             flat[8 * (k + 1):8 * (k + stay + 1)] = ahead[8:8 * (stay + 1)]
@@ -414,8 +418,16 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
         else:
             lifted[3 * k:3 * k + 8] = ahead[8 * stay:8 * (stay + 1)]
             rates = values + count * (m + 1) + count * stay
-            new_pattern, valid_from = _crossing(pattern, valid_from, no_slopes or slopes[k].tolist(), ahead[values + count * stay:values + count * (stay + 2)].tolist(),
-                                                ahead[rates:rates + 2 * count].tolist())
+            in_step = (flipped >> (8 * count * stay)) & samples_mask[1]  # the values that changed sign in this step
+            if in_step & (in_step - 1) == 0:  # one value (the usual case): located without building lists
+                row = first - count * stay
+                at, rate = values + count * stay + row, rates + row
+                slope = 0.0 if no_slopes else slopes.item(k, row)
+                valid_from = hermite_root(ahead.item(at), ahead.item(rate) + slope, ahead.item(at + count), ahead.item(rate + count) + slope, valid_from)
+                new_pattern = pattern[:row] + (not pattern[row],) + pattern[row + 1:]
+            else:
+                new_pattern, valid_from = _crossing(pattern, valid_from, no_slopes or slopes[k].tolist(), ahead[values + count * stay:values + count * (stay + 2)].tolist(),
+                                                    ahead[rates:rates + 2 * count].tolist())
             found = law.transitions.get((pattern, new_pattern))
             if found is None:
                 new = regime(new_pattern)
