@@ -130,17 +130,21 @@ class Regime:
             rows = np.concatenate([np.arange(8 * (steps + 1)), 8 * samples + np.arange(count * (steps + 1)),
                                    (8 + count) * samples + np.arange(count * (steps + 1))])
             return np.ascontiguousarray(full[rows, :8 + 3 * (steps + 1)])  # (a later input never reaches an earlier sample)
-        size, columns = 8 * steps, 8 + 3 * (steps + 1)
-        propagate = np.empty((steps + 1, 8, columns))
+        size, columns, samples = 8 * steps, 8 + 3 * (steps + 1), steps + 1
+        matrix = np.empty(((8 + 2 * count) * samples, columns))  # the three parts filled in place
+        propagate = matrix[:8 * samples].reshape(samples, 8, columns)
+        values = matrix[8 * samples:(8 + count) * samples].reshape(samples, count, columns)
+        rates = matrix[(8 + count) * samples:].reshape(samples, count, columns)
         propagate[0, :, :8], propagate[0, :, 8:] = np.eye(8), 0.0  # sample k: x itself
         propagate[1:, :, :8] = self.powers[:size].reshape(steps, 8, 8)
         propagate[1:, :, 8:] = self.response[:size].reshape(steps, 8, -1)
-        values, rates = self.switch_rows @ propagate, self.step_rate_rows @ propagate  # (steps + 1, s, 8 + 3 (steps + 1))
-        sample = np.arange(steps + 1)[:, None]  # their input parts from the input at their own sample (columns 8 + 3 j ..)
+        np.matmul(self.switch_rows, propagate, out=values)
+        np.matmul(self.step_rate_rows, propagate, out=rates)
+        sample = np.arange(samples)[:, None]  # their input parts from the input at their own sample (columns 8 + 3 j ..)
         own = 8 + 3 * sample + np.arange(3)
         values[sample, :, own] += self.switch_inputs.T  # (steps + 1, 3, s) by advanced indexing
         rates[sample, :, own] += self.step_rate_inputs.T
-        return np.vstack([propagate.reshape(8 * (steps + 1), columns), values.reshape(count * (steps + 1), columns), rates.reshape(count * (steps + 1), columns)])
+        return matrix
 
     def part(self, x: np.ndarray, inputs: np.ndarray, k: int, start: float, end: float) -> np.ndarray:
         """The state at fraction ``end`` of step ``k`` from state ``x`` at fraction ``start`` (both in [0, 1], either order).
@@ -395,8 +399,8 @@ def _foh_gains_grid(eigenvalues: np.ndarray, steps: np.ndarray):
     g1, g2 = h * e / safe, h * (e - x) / (safe * safe)
     if small.any():
         xs, hs = x[small], h[small]
-        series = _G2_SERIES[0]  # g2 / h = sum x^n / (n + 2)!; g1 / h = sum x^n / (n + 1)! = 1 + x (g2 / h)
-        for coefficient in _G2_SERIES[1:]:
+        series = _G2_SERIES[-6]  # g2 / h = sum x^n / (n + 2)!, to n = 5 (|x| < 0.01: the next term is below 3e-17); g1 / h = 1 + x (g2 / h)
+        for coefficient in _G2_SERIES[-5:]:
             series = series * xs + coefficient
         g1[small], g2[small] = hs * (1.0 + xs * series), hs * series
     return np.exp(x), g1, g2
