@@ -36,7 +36,8 @@ damper's at zero velocity, the tyre's at the lift-off load). Between two changes
 of *regime* (which stop is in contact, which way each damper moves, whether each
 tyre touches, which controller branch is active) the car is a linear system with
 a constant term, solved exactly for a road linear between samples, as the linear
-path does (:mod:`vdm.regimes`: one set of matrices per regime, kept per car). The
+path does (:mod:`vdm.regimes`: one set of matrices per regime, kept per design by
+its values, as :func:`vdm.model.matrices` keeps the linear car's). The
 regime is the sign pattern of affine *switching values* (:class:`_SwitchTable`,
 and a controller's :meth:`switch_rows`). When a value changes sign within a step,
 the crossing is located on the cubic Hermite interpolant of its exact path, from
@@ -354,11 +355,12 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     See the module docstring for the method. The road is linear between samples. Runs
     of samples in one regime are propagated a block at a time (:meth:`vdm.regimes.Regime.ahead`,
     blocks that double while the regime holds). At the first sample where a switching
-    value has changed sign, the crossing is located within its step (:func:`_crossing`),
-    and the new regime carries on from a *virtual start*: the state at the step's start
-    from which the new regime passes through the state at the crossing (the old regime's
-    exact one there, propagated back in the new regime). The next block is then taken
-    from that start, so a switch costs two part steps (one fused call) and no more.
+    value has changed sign, the crossing is located within its step (:func:`vdm.regimes.hermite_root`;
+    :func:`_crossing` where several values changed sign), and the new regime carries on
+    from a *virtual start*: the state at the step's start from which the new regime passes
+    through the state at the crossing (the old regime's exact one there, propagated back
+    in the new regime; :func:`vdm.regimes.virtual_start`). The next block is then taken
+    from that start, so a switch costs one polynomial evaluation and no more.
     """
     table = _switches(vehicle, controller)
     n, count = u.shape[0], table.constant.size
@@ -446,7 +448,8 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
 _REGIMES: dict = {}
 
 REGIMES_KEPT = 64
-"""Regimes kept between rides (about 0.2 MB each: a car meets 10 to 40; the cache is emptied when full)."""
+"""Regimes kept between rides, and entries of each of the other caches (a regime is about 0.35 MB, mostly its
+block matrices; a car meets 10 to 40; a cache is emptied when full, so at most about 22 MB of regimes)."""
 
 
 def _kept(cache: dict, vehicle: Vehicle, controller, key, make):

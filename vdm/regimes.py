@@ -7,12 +7,22 @@ forces), solved exactly in two ways:
 
 * **whole steps** from sample ``k``: ``x_{k+j} = Phi^j x_k + sum_{i<j} Phi^(j-1-i) w_{k+i}``,
   where ``x_{k+1} = Phi x_k + w_k`` is the exact first-order-hold step
-  (:func:`vdm.discrete.discretise_foh`, in the modes of ``A``). The powers of ``Phi`` and the
-  matrix that takes a block's road samples to its states (the sum, a block Toeplitz product)
-  are kept per regime, so a block of up to :data:`MAX_BLOCK` steps costs two matrix-vector
-  products;
+  (:func:`vdm.discrete.discretise_foh`, in the modes of ``A``). The powers of ``Phi``, the
+  matrix that takes a block's road samples to its states (the sum, a block Toeplitz product),
+  and the switching values and their rates at every sample of the block are one matrix kept
+  per regime and block length: a block of up to :data:`MAX_BLOCK` steps is one matrix-vector
+  product (:meth:`Regime.ahead`);
 * **part of a step**, between any two fractions of it, forwards or backwards in time:
-  the modal first-order hold (``z = V^-1 x``; :func:`vdm.discrete.foh_gains`), for switches.
+  the modal first-order hold (``z = V^-1 x``; :func:`vdm.discrete.foh_gains`; :meth:`Regime.part`).
+  For a switch, the part step forward in the old regime to the crossing's fraction ``f``
+  and back in the new one is a polynomial in ``f`` (:meth:`Regime.switch_map`: each part
+  step's matrices interpolated at Chebyshev points of ``f``, to round-off, their composition
+  kept per pair of regimes in powers of ``f``), so a switch costs one product and one sum
+  (:func:`virtual_start`).
+
+Why so many kept matrices: a ride of the paper's car over its track changes regime 240
+to 470 times in 10 s, and a numpy call costs 1 to 3 microseconds here, so the number of
+calls per switch, not the arithmetic, sets the speed (``benchmarks/nonlinear_speed.py``).
 """
 
 from __future__ import annotations
