@@ -223,3 +223,34 @@ def test_a_jump_with_both_axles_in_the_air_equals_the_adaptive_integration():
     assert any(front[2] == 0 and rear[2] == 0 for front, rear in regimes)  # both in the air at once
     reference = _adaptive_reference(car, u, dt, initial)
     np.testing.assert_array_less(np.max(np.abs(states - reference), axis=0), 1e-6 * np.max(np.abs(reference), axis=0))
+
+
+def test_switch_maps_equal_the_two_exact_part_steps():
+    """The polynomial virtual start of every pair of regimes a ride meets against the two exact
+    part steps it stands for (forward in the old regime's modes, back in the new one's)."""
+    from vdm import nonlinear
+    from vdm.regimes import _chebyshev_to_powers
+
+    car = with_axles(PAPER, bump_stop=vdm.Stop(0.03, 2e5), rebound_stop=vdm.Stop(0.08, 1e5), damping_rebound=500.0, tire_lift_off=True)
+    car = dataclasses.replace(car, mass=car.mass + 0.123)  # a design of its own: its regimes are this test's
+    vdm.simulate(car, roads.gillespie(), 20.0, 10.0)
+    regimes = [regime for key, (_, regime) in nonlinear._REGIMES.items() if key[0] == car]
+    assert len(regimes) >= 5
+    rng = np.random.default_rng(3)
+    scale = np.r_[np.ones(4), np.full(4, regimes[0].dt)]  # velocities in metres per step
+    worst, pairs = 0.0, 0
+    for old in regimes:
+        for new in regimes:
+            if old is new or old.switch_map(new) is None:
+                continue
+            pairs += 1
+            x = rng.normal(0.0, 0.01, 8) / scale
+            inputs = np.column_stack([rng.normal(0.0, 0.01, (2, 2)), np.ones(2)])
+            for fraction in (0.0, 1e-9, 0.37, 0.999, 1.0):
+                fast = old.virtual_start(new, np.concatenate([x, inputs.ravel()]), fraction)
+                exact = new.part(old.part(x, inputs, 0, 0.0, fraction), inputs, 0, fraction, 0.0)
+                worst = max(worst, np.max(np.abs((fast - exact) * scale)) / np.max(np.abs(x * scale)))
+    assert pairs >= 10
+    assert worst < 1e-12, worst
+    # the change of basis to powers: T_3(2 f - 1) = 32 f^3 - 48 f^2 + 18 f - 1
+    assert _chebyshev_to_powers(4)[3].tolist() == [-1.0, 18.0, -48.0, 32.0]
