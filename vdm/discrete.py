@@ -66,8 +66,11 @@ def propagate(transition: np.ndarray, forcing: np.ndarray, initial: np.ndarray) 
     return states
 
 
-def foh_gains(eigenvalues: np.ndarray, step: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def foh_gains(eigenvalues: np.ndarray, step) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """First-order hold of one mode ``z' = lambda z + b u`` over ``step`` ``h`` [s], per eigenvalue.
+
+    ``step`` a number, or an array that broadcasts with ``eigenvalues`` (many steps at once:
+    ``foh_gains(eigenvalues[None, :], steps[:, None])``).
 
     With ``u`` linear from ``u_k`` to ``u_{k+1}`` over the step (``x = lambda h``)::
 
@@ -85,15 +88,15 @@ def foh_gains(eigenvalues: np.ndarray, step: float) -> tuple[np.ndarray, np.ndar
     small = np.abs(x) < 1e-2
     if not small.any():
         return np.exp(x), g1, step * (e - x) / (x * x)
-    # the series where the subtraction would lose digits (the nonlinear car calls this for every switch it locates,
-    # so no errstate context and no polyval: both cost more than the arithmetic)
+    # the series where the subtraction would lose digits (no errstate context and no polyval: both cost more
+    # than the arithmetic for the few gains of a step)
     safe = np.where(small, 1.0, x)
     g2 = step * (e - x) / (safe * safe)
     xs = x[small]
     series = _G2_SERIES[0]
     for coefficient in _G2_SERIES[1:]:
         series = series * xs + coefficient
-    g2[small] = step * series
+    g2[small] = np.broadcast_to(step, x.shape)[small] * series
     return np.exp(x), g1, g2
 
 

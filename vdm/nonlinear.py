@@ -64,7 +64,7 @@ from .parameters import Axle, Vehicle
 from .regimes import MAX_BLOCK, Regime, hermite_root, virtual_start
 from .statics import static_deflection
 
-__all__ = ["AxleForces", "regime_of", "regimes_of", "integrate", "ride_outputs", "axle_forces", "rates"]
+__all__ = ["AxleForces", "regime_of", "regimes_of", "integrate", "ride_outputs"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -158,16 +158,14 @@ _LAWS: dict = {}
 
 
 def _car(vehicle: Vehicle) -> tuple[tuple[_AxleLaw, _AxleLaw], _SwitchTable]:
-    """Both axles' laws and the switching table, kept per design (a frozen :class:`~vdm.Vehicle` is its own key,
-    as for :func:`vdm.model.matrices`; hashing one costs about 3 microseconds, and a ride asks a few dozen times)."""
-    cached = _LAWS.get(vehicle)
-    if cached is None:
-        if len(_LAWS) >= 64:
-            _LAWS.clear()
+    """Both axles' laws and the switching table, kept per design (:func:`_kept`: a frozen :class:`~vdm.Vehicle`
+    is its own key, as for :func:`vdm.model.matrices`; hashing one costs about 3 microseconds, and a ride asks a few dozen times)."""
+    def make():
         laws = (_law(vehicle, vehicle.front, vehicle.front.cg_distance, 2, "front"),
                 _law(vehicle, vehicle.rear, -vehicle.rear.cg_distance, 3, "rear"))
-        cached = _LAWS[vehicle] = (vehicle, laws, _switch_table(laws))
-    return cached[1], cached[2]
+        return laws, _switch_table(laws)
+
+    return _kept(_LAWS, vehicle, None, None, make)
 
 
 def _laws(vehicle: Vehicle) -> tuple[_AxleLaw, _AxleLaw]:
@@ -180,6 +178,7 @@ def _switches(vehicle: Vehicle, controller=None) -> _SwitchTable:
 
 
 def _switch_table_with(vehicle: Vehicle, controller) -> _SwitchTable:
+    """:func:`_switches`, built."""
     table = _car(vehicle)[1]
     extra = [] if controller is None else controller.switch_rows(vehicle)
     if not extra:
@@ -339,16 +338,6 @@ def ride_outputs(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, contro
     return result[:, :8], AxleForces(result[:, 8:10], result[:, 10:12], result[:, 12:14], result[:, 14:16], contact)
 
 
-def axle_forces(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=None, groups: dict | None = None) -> AxleForces:
-    """The axle forces of a computed ride (states (n, 8), road heights (n, 2)), regime by regime (:func:`ride_outputs`)."""
-    return ride_outputs(vehicle, states, roads, controller, groups)[1]
-
-
-def rates(vehicle: Vehicle, states: np.ndarray, roads: np.ndarray, controller=None, groups: dict | None = None) -> np.ndarray:
-    """x' (n, 8) of a computed ride, regime by regime (:func:`ride_outputs`)."""
-    return ride_outputs(vehicle, states, roads, controller, groups)[0]
-
-
 def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, controller=None) -> np.ndarray:
     """States (n, 8) of the piecewise-affine car over road samples ``u`` (n, 2) every ``dt`` [s] from ``initial``.
 
@@ -367,19 +356,18 @@ def integrate(vehicle: Vehicle, u: np.ndarray, dt: float, initial: np.ndarray, c
     inputs = np.column_stack([u, np.ones(n)])
     slopes = np.diff(u, axis=0) @ table.road.T  # (n - 1, s): the road part's change over each step
     no_slopes = [0.0] * count if not table.road.any() else None  # (no value with a road part: a controller's rows alone)
-    regimes: dict = {}
     known = _kept(_PATTERNS, vehicle, controller, None, dict)  # pattern -> (regime key, pattern repeated as an integer), kept between rides
 
     def regime(pattern: tuple) -> tuple[Regime, int]:
-        """The regime of a sign pattern (a tuple), and the pattern repeated for MAX_BLOCK samples as the bytes of an integer (see below)."""
-        found = regimes.get(pattern)
-        if found is None:
-            key_and_signs = known.get(pattern)
-            if key_and_signs is None:
-                signs = np.array(pattern, dtype=bool)
-                key_and_signs = known[pattern] = (_key(vehicle, controller, table, signs), int.from_bytes(np.tile(signs, MAX_BLOCK).tobytes(), "little"))
-            found = regimes[pattern] = (_regime(vehicle, controller, table, key_and_signs[0], dt), key_and_signs[1])
-        return found
+        """The regime of a sign pattern (a tuple), and the pattern repeated for MAX_BLOCK samples as the bytes of an integer (see below).
+
+        Asked at the start, on chattering, and for a switch a regime has not made before (:attr:`vdm.regimes.Regime.transitions`).
+        """
+        key_and_signs = known.get(pattern)
+        if key_and_signs is None:
+            signs = np.array(pattern, dtype=bool)
+            key_and_signs = known[pattern] = (_key(vehicle, controller, table, signs), int.from_bytes(np.tile(signs, MAX_BLOCK).tobytes(), "little"))
+        return _regime(vehicle, controller, table, key_and_signs[0], dt), key_and_signs[1]
 
     # A block from sample k multiplies [x_k, u_k, u_{k+1}, ..]: the inputs flat, with room for 8 numbers before
     # each sample's; writing x_k there overwrites only earlier samples' inputs, which no later block needs

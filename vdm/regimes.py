@@ -32,7 +32,7 @@ import math
 
 import numpy as np
 
-from .discrete import _G2_SERIES, discretise_foh, foh_gains
+from .discrete import discretise_foh, foh_gains
 from .model import MODAL_CONDITION_LIMIT
 
 __all__ = ["Regime", "hermite_root", "virtual_start", "MAX_BLOCK"]
@@ -204,7 +204,7 @@ class Regime:
         """
         pair = self._pairs.get(id(new))
         if pair is None or pair[0] is not new:
-            pair = self._pairs[id(new)] = (new, _composed(self.part_maps(), new.part_maps(), self._scale()))
+            pair = self._pairs[id(new)] = (new, _composed(self.part_maps(), new.part_maps(), _map_scale(self.dt)))
         return pair[1]
 
     def part_map(self, start: np.ndarray, end: np.ndarray) -> np.ndarray:
@@ -220,7 +220,7 @@ class Regime:
         start, end = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
         h = (end - start) * self.dt
         if self.modal:
-            mu, g1, g2 = _foh_gains_grid(self.eigenvalues, h)
+            mu, g1, g2 = foh_gains(self.eigenvalues[None, :], h[:, None])  # (m, 8) each
             drive = self.inverse @ self.state_input
             vectors = self.vectors[None]
             transition = ((vectors * mu[:, None, :]) @ self.inverse).real
@@ -230,10 +230,6 @@ class Regime:
             transition, first, ramp = (np.stack(m) for m in zip(*(discretise_foh(self.state, self.state_input, step) for step in h)))
         s, c = start[:, None, None], (end - start)[:, None, None]
         return np.concatenate([transition, (1 - s) * first - c * ramp, s * first + c * ramp], axis=2)
-
-    def _scale(self) -> np.ndarray:
-        """(8, 14): a part map's entries made comparable (rows: velocities in metres per step; columns: per metre of the state's, per unit input)."""
-        return _map_scale(self.dt)
 
     def part_maps(self):
         """``(terms, forward, backward)``: the part steps from the step's start to fraction ``f``, and back, as polynomials in ``f``.
@@ -248,7 +244,7 @@ class Regime:
         """
         if self._maps is None:
             self._maps = (None,)
-            scale = self._scale()
+            scale = _map_scale(self.dt)
             terms = 12
             while terms <= MAX_PART_MAP_DEGREE:
                 nodes, fit = _chebyshev_fit(terms)
@@ -347,6 +343,7 @@ def _chebyshev_to_powers(terms: int) -> np.ndarray:
 
 @functools.lru_cache(maxsize=None)
 def _map_scale(dt: float) -> np.ndarray:
+    """(8, 14): a part map's entries made comparable (rows: velocities in metres per step; columns: per metre of the state's, per unit input)."""
     rows = np.repeat([1.0, dt], 4)
     return rows[:, None] / np.concatenate([rows, np.ones(6)])[None, :]
 
@@ -397,20 +394,3 @@ def _composed(maps, new_maps, scale: np.ndarray):
     # about 6^j for T_j, but the j-th coefficient falls faster than that, so no digits are lost
     powers = _along_first(_chebyshev_to_powers(kept).T, coefficients[:kept])
     return np.arange(kept, dtype=float), np.ascontiguousarray(powers.reshape(kept * 8, 14))
-
-
-def _foh_gains_grid(eigenvalues: np.ndarray, steps: np.ndarray):
-    """:func:`vdm.discrete.foh_gains` for many steps at once: ``(mu, g1, g2)``, each (m, 8), for ``steps`` (m,) [s]."""
-    h = np.asarray(steps, dtype=float)[:, None] * np.ones(eigenvalues.shape)
-    x = eigenvalues[None, :] * h
-    e = np.expm1(x)
-    small = np.abs(x) < 1e-2  # the series where the subtraction would lose digits (as in foh_gains), and h = 0
-    safe = np.where(small, 1.0, x)
-    g1, g2 = h * e / safe, h * (e - x) / (safe * safe)
-    if small.any():
-        xs, hs = x[small], h[small]
-        series = _G2_SERIES[-6]  # g2 / h = sum x^n / (n + 2)!, to n = 5 (|x| < 0.01: the next term is below 3e-17); g1 / h = 1 + x (g2 / h)
-        for coefficient in _G2_SERIES[-5:]:
-            series = series * xs + coefficient
-        g1[small], g2[small] = hs * (1.0 + xs * series), hs * series
-    return np.exp(x), g1, g2
