@@ -55,6 +55,19 @@ def saved_design(page) -> dict:
     return json.loads(base64.b64decode(href.split(",", 1)[1]))
 
 
+def eventually(page, check, what: str, timeout_ms: int = 30_000) -> None:
+    """Wait until ``check()`` is true (a change the kernel makes arrives when it has computed it); fail after ``timeout_ms``.
+
+    A change that must happen is waited for this way; a change that must not happen is given SETTLE_MS, then checked.
+    """
+    waited = 0
+    while not check():
+        if waited >= timeout_ms:
+            raise AssertionError(f"{what}: not so after {timeout_ms} ms")
+        page.wait_for_timeout(250)
+        waited += 250
+
+
 def open_tab(page, title: str) -> None:
     page.locator(".lm-TabBar-tab", has_text=title).first.click()
     page.wait_for_timeout(SETTLE_MS)
@@ -78,13 +91,13 @@ def test_a_scroll_over_a_field_just_typed_in_changes_nothing(page):
 def test_a_decimal_comma_is_read_as_a_decimal_point(page):
     type_in(page, "l_d CG to axle", "1,5")
     assert field(page, "l_d CG to axle").input_value() == "1.5"
-    assert saved_design(page)["front"]["cg_distance"] == 1.5
+    eventually(page, lambda: saved_design(page)["front"]["cg_distance"] == 1.5, "the saved design holds l_d = 1.5 m")
 
 
 def test_an_implausible_value_is_taken_with_a_warning_and_the_slider_range_stays(page):
     type_in(page, "m_v body (sprung) mass", "1e12")
     assert "outside the usual range for a road vehicle: 200–5000 kg" in message_beside(page, "m_v body (sprung) mass")
-    assert saved_design(page)["mass"] == 1e12
+    eventually(page, lambda: saved_design(page)["mass"] == 1e12, "the saved design holds the mass typed")
     handle = page.locator(".vdm-number:has(span:text-is('m_v body (sprung) mass')) .noUi-handle").first
     assert float(handle.get_attribute("aria-valuemax")) == 5000.0
 
@@ -294,17 +307,17 @@ def test_every_kind_of_control_is_usable_by_keyboard_alone(page):
     tab_until(page, lambda a: a["role"] == "slider")  # the body mass slider comes first
     page.keyboard.press("ArrowRight")  # one step up
     page.wait_for_timeout(SETTLE_MS)
-    assert saved_design(page)["mass"] > 1500
+    eventually(page, lambda: saved_design(page)["mass"] > 1500, "the arrow key moved the mass slider up")
     page.keyboard.press("Tab")  # its number field
     page.keyboard.press("Control+A")
     page.keyboard.type("1650")
     page.keyboard.press("Enter")
     page.wait_for_timeout(SETTLE_MS)
-    assert saved_design(page)["mass"] == 1650
+    eventually(page, lambda: saved_design(page)["mass"] == 1650, "the mass typed is in the design")
     tab_until(page, lambda a: a["tag"] == "BUTTON" and "Undo" in a["text"], limit=200)
     page.keyboard.press("Space")
     page.wait_for_timeout(SETTLE_MS)
-    assert saved_design(page)["mass"] != 1650  # undone
+    eventually(page, lambda: saved_design(page)["mass"] != 1650, "Undo took the mass back")
     open_tab(page, "Time response")
     field(page, "vehicle speed").focus()
     tab_until(page, lambda a: a["tag"] == "BUTTON" and a["text"] == "transient from rest")
@@ -331,6 +344,17 @@ LAYOUT = """() => {
             width: svg ? Number(svg.getAttribute('width')) : 0, column: figure ? figure.parentElement.getBoundingClientRect().width : 0, clipped, unitWrapped};
 }"""
 
+# Every width [px] the live figure is drawn at from now on: a figure drawn once must never be redrawn wider than its
+# column on a tab change (it once was, across the whole page for a moment, then again in its column).
+WATCH_LIVE_WIDTHS = """() => {
+    const svg = () => document.querySelector('.vdm-live .js-plotly-plot .main-svg');
+    window.vdmLiveWidths = [];
+    window.vdmLiveDrawn = svg() !== null;
+    if (window.vdmLiveWatch) window.vdmLiveWatch.disconnect();
+    window.vdmLiveWatch = new MutationObserver(() => { const s = svg(); if (s) window.vdmLiveWidths.push(Number(s.getAttribute('width'))); });
+    window.vdmLiveWatch.observe(document.body, {subtree: true, attributes: true, attributeFilter: ['width']});
+}"""
+
 SIZES = [(1366, 768), (1024, 700), (412, 900)]
 BESIDE_AT_1024 = ("Vehicle", "Time response", "Frequency response", "Ride quality")  # the Animation's and Modes' figures wrap below their controls
 
@@ -344,10 +368,13 @@ def test_layout_at_three_sizes_no_overflow_and_the_figure_in_view(server, browse
         page.goto(server, wait_until="commit", timeout=180_000)
         page.wait_for_selector(".vdm-table-ii", timeout=180_000)
         for title in ("Vehicle", "Track", "Time response", "Frequency response", "Animation", "Modes", "Ride quality"):
+            page.evaluate(WATCH_LIVE_WIDTHS)
             open_tab(page, title)
-            # the figures re-measure their column after a tab change (the page checks once a second)
             page.wait_for_function(f"() => {{ const m = ({LAYOUT})(); return m.top !== null && m.width > 0 && m.width <= m.column + 1; }}", timeout=20_000, polling=250)
+            page.wait_for_timeout(SETTLE_MS)  # and still so once the kernel has answered every width the page reported
             measured = page.evaluate(LAYOUT)
+            if page.evaluate("window.vdmLiveDrawn && document.querySelector('.vdm-live').offsetParent !== null"):  # a live screen
+                assert all(drawn <= measured["column"] + 1 for drawn in page.evaluate("window.vdmLiveWidths")), (title, page.evaluate("window.vdmLiveWidths"), measured)
             assert measured["overflow"] <= 0, (title, measured)  # nothing wider than the window
             assert measured["clipped"] == 0, (title, measured)  # every tab name readable
             assert measured["width"] <= measured["column"] + 1, (title, measured)  # the figure fits its column

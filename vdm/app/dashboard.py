@@ -33,6 +33,7 @@ STYLE = """
 .vdm-dashboard > * { flex: 1 1 100%; min-width: 0; }
 .vdm-dashboard.vdm-with-figure > .widget-tab { flex: 1 1 420px; max-width: 560px; }
 .vdm-dashboard.vdm-with-figure > .vdm-live { flex: 1 1 480px; }
+.vdm-dashboard:not(.vdm-with-figure) > .vdm-live { display: none !important; }  /* never across the whole page, even for a moment */
 .vdm-live > *, .vdm-live .js-plotly-plot { flex: 1 1 auto; width: 100%; min-width: 0; }  /* the figure takes its column's width, not its own */
 .vdm-dashboard.vdm-controls-hidden.vdm-with-figure > .widget-tab { flex: 0 0 100%; max-width: none; }
 .vdm-dashboard.vdm-controls-hidden.vdm-with-figure > .widget-tab > .lm-TabPanel-stackedpanel, .vdm-dashboard.vdm-controls-hidden.vdm-with-figure > .widget-tab > .widget-tab-contents { display: none; }
@@ -130,9 +131,16 @@ class Dashboard:
                 if index != change["new"]:
                     screen.hide()
             selected = self.screens[change["new"]] if change["new"] is not None else None
-            self.live_figure.set_visible(isinstance(selected, ResponseScreen))
-            self._toggle_class("vdm-with-figure", isinstance(selected, ResponseScreen))
-            self.hide_controls.layout.display = "" if isinstance(selected, ResponseScreen) else "none"
+            with_figure = isinstance(selected, ResponseScreen)
+            # The class that puts the figure beside the tab goes first and the figure's box second (reversed when
+            # hiding): shown the other way, the figure is laid out for a moment across the whole page, its column
+            # reports that width and the kernel draws it twice (full width, then its column's).
+            if with_figure:
+                self._toggle_class("vdm-with-figure", True)
+            self.live_figure.set_visible(with_figure)
+            if not with_figure:
+                self._toggle_class("vdm-with-figure", False)
+            self.hide_controls.layout.display = "" if with_figure else "none"
             if selected is not None:
                 selected.show()
 
