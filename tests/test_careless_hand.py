@@ -220,9 +220,9 @@ def test_after_loading_a_file_the_preset_says_custom(page, tmp_path):
     with page.expect_file_chooser() as chooser:  # ipywidgets makes its file input on the click
         page.locator("button.widget-upload", has_text="Load JSON").click()
     chooser.value.set_files(str(path))
-    page.wait_for_timeout(3 * SETTLE_MS)
     preset = page.locator(".widget-dropdown:has(label:text-is('Preset')) select").first
-    assert preset.evaluate("(s) => s.options[s.selectedIndex].text").replace("\xa0", " ") == "custom: truck.json"
+    eventually(page, lambda: preset.evaluate("(s) => s.options[s.selectedIndex].text").replace("\xa0", " ") == "custom: truck.json",
+               "the preset reads 'custom: truck.json' after the file is loaded")
 
 
 def test_pausing_an_animation_is_no_page_error_and_no_share_button(page):
