@@ -345,7 +345,8 @@ LAYOUT = """() => {
 }"""
 
 # Every width [px] the live figure is drawn at from now on: a figure drawn once must never be redrawn wider than its
-# column on a tab change (it once was, across the whole page for a moment, then again in its column).
+# column on a tab change (it once was, across the whole page for a moment, then again in its column). Its very first
+# draw may be at plotly's default 700 px (see SharedFigure.__init__), so it is not held to this.
 WATCH_LIVE_WIDTHS = """() => {
     const svg = () => document.querySelector('.vdm-live .js-plotly-plot .main-svg');
     window.vdmLiveWidths = [];
@@ -373,7 +374,7 @@ def test_layout_at_three_sizes_no_overflow_and_the_figure_in_view(server, browse
             page.wait_for_function(f"() => {{ const m = ({LAYOUT})(); return m.top !== null && m.width > 0 && m.width <= m.column + 1; }}", timeout=20_000, polling=250)
             page.wait_for_timeout(SETTLE_MS)  # and still so once the kernel has answered every width the page reported
             measured = page.evaluate(LAYOUT)
-            if page.evaluate("window.vdmLiveDrawn && document.querySelector('.vdm-live').offsetParent !== null"):  # a live screen
+            if page.evaluate("window.vdmLiveDrawn && document.querySelector('.vdm-live').offsetParent !== null"):  # a live screen, drawn before
                 assert all(drawn <= measured["column"] + 1 for drawn in page.evaluate("window.vdmLiveWidths")), (title, page.evaluate("window.vdmLiveWidths"), measured)
             assert measured["overflow"] <= 0, (title, measured)  # nothing wider than the window
             assert measured["clipped"] == 0, (title, measured)  # every tab name readable

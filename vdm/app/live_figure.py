@@ -131,7 +131,13 @@ class SharedFigure:
 
     def __init__(self):
         self._widget: go.FigureWidget | None = None
-        self.box = w.VBox([], layout=w.Layout(display="none"))
+        # The column's width is watched from the start (a few lines of JavaScript) so that, while the FigureWidget's
+        # 5 MB bundle loads on the first visit, the width can reach the kernel and the figure's model before the
+        # figure is first drawn. Not always: if the bundle is quicker than that round trip, the first draw is at
+        # plotly's default 700 px and the next at the column's width.
+        self._column = _column_width_widget()
+        self._column.observe(lambda change: self._fit(change["new"]), names="width")
+        self.box = w.VBox([self._column], layout=w.Layout(display="none"))
         self.box.add_class("vdm-live")
         self.owner = None
         self.key = None
@@ -144,8 +150,7 @@ class SharedFigure:
         if self._widget is None:
             self._widget = go.FigureWidget()
             self._widget._config = FIGURE_CONFIG  # plotly's FigureWidget takes its plotly.js config from this synced trait
-            self._column = _column_width_widget()
-            self._column.observe(lambda change: self._fit(change["new"]), names="width")
+            self._widget.layout.width = self._column.width if self._column.width >= 200 else None
             self.box.children = (self._column, self._widget)
         return self._widget
 
@@ -197,8 +202,8 @@ class SharedFigure:
         one shown.
         """
         widget = self.widget
-        column = getattr(self, "_column", None)
-        figure.layout.width = column.width if column is not None and column.width >= 200 else None  # its column's width, as the browser reports it
+        column = self._column
+        figure.layout.width = column.width if column.width >= 200 else None  # its column's width, as the browser reports it
         layout = figure.layout.to_plotly_json()
         same_types = len(widget.data) == len(figure.data) and all(a.type == b.type for a, b in zip(widget.data, figure.data))
         points = self._plot_points(figure.layout)
