@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import json
 import shutil
+import statistics
 import sys
 import tempfile
 from pathlib import Path
@@ -41,13 +42,13 @@ def dashboard_figures() -> dict:
     from vdm.app.dashboard import Dashboard
 
     dashboard = Dashboard()
+    dashboard.live_figure._column.width = PLOT_COLUMN_PX  # as the browser reports the live figure's column
     figures = {}
     for title in ("Time response", "Frequency response"):
         dashboard.select(title)
         screen = next(s for s in dashboard.screens if s.title == title)
         if title == "Frequency response":
             screen.excitation.label = "road at the vehicle speed (rear delayed L/V)"  # the curves change with the speed
-        dashboard.live_figure._fit(PLOT_COLUMN_PX)
         frames = []
         for speed in SPEEDS_KMH:
             screen.speed.text.value = str(speed)
@@ -123,11 +124,6 @@ window.ready = true;
 """
 
 
-def median(values):
-    ordered = sorted(values)
-    return ordered[len(ordered) // 2]
-
-
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--rounds", type=int, default=4, help="rounds of every case in turn")
@@ -148,12 +144,12 @@ def main(argv=None) -> int:
         browser.close()
     shutil.rmtree(folder, ignore_errors=True)
 
-    control = median(times.pop("control"))
+    control = statistics.median(times.pop("control"))
     print(f"plotly.js {version} alone, headless Chromium, an empty page, "
           f"{args.rounds} rounds x {args.changes} changes, median call -> plotly_afterplot\n")
     print(f"{'control: one trace of 2000 samples, y restyled':<62} {control:6.1f} ms   1.00")
     for key, values in times.items():
-        print(f"{key:<62} {median(values):6.1f} ms   {median(values) / control:.2f}")
+        print(f"{key:<62} {statistics.median(values):6.1f} ms   {statistics.median(values) / control:.2f}")
     return 0
 
 

@@ -150,7 +150,6 @@ class SharedFigure:
         if self._widget is None:
             self._widget = go.FigureWidget()
             self._widget._config = FIGURE_CONFIG  # plotly's FigureWidget takes its plotly.js config from this synced trait
-            self._widget.layout.width = self._column.width if self._column.width >= 200 else None
             self.box.children = (self._column, self._widget)
         return self._widget
 
