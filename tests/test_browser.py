@@ -34,8 +34,7 @@ def page(server, browser):
 
 def open_tab(page, title):
     page.locator(".lm-TabBar-tab", has_text=title).first.click()
-    panel = page.locator(".lm-TabPanel-stackedpanel > .widget-box:not(.lm-mod-hidden), .jupyter-widget-TabPanel > .widget-box:not(.lm-mod-hidden)")
-    return panel
+    return page.locator(".vdm-dashboard > .widget-tab > .widget-tab-contents > .widget-box:not(.lm-mod-hidden)")  # the chosen tab's panel
 
 
 def visible_plots(page):
@@ -59,13 +58,34 @@ def trace_y(page, name=""):
     return page.evaluate(FIRST_Y, name)
 
 
+LIVE_TABS = ("Time response", "Frequency response", "Ride quality")
+"""The screens drawing into the one live figure beside the tabs (the others draw in their own panel)."""
+
+LIVE_SCREEN = """() => {
+    // the screen that drew the live figure now shown (its layout.meta), or null when it is hidden or not drawn
+    const gd = document.querySelector('.vdm-live .js-plotly-plot');
+    return gd && gd.offsetParent !== null && gd.layout && gd.layout.meta ? gd.layout.meta.screen : null;
+}"""
+
+
+def wait_for_own_figure(page, panel, title: str) -> None:
+    """Wait until tab ``title`` shows its own figure: the live figure drawn by that screen, or a plot in its
+    panel with no other screen's live figure beside it (a busy kernel answers a tab change seconds later)."""
+    if title in LIVE_TABS:
+        page.wait_for_function(f"(title) => ({LIVE_SCREEN})() === title", arg=title, timeout=60_000)
+    else:
+        panel.locator(".js-plotly-plot:visible").first.wait_for(timeout=60_000)
+        page.wait_for_function(f"() => ({LIVE_SCREEN})() === null", timeout=60_000)
+
+
 def test_every_tab_shows_its_figures_and_screenshots(page):
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     for title in TABS:
-        open_tab(page, title)
-        visible_plots(page).first.wait_for(timeout=60_000)
+        panel = open_tab(page, title)
+        wait_for_own_figure(page, panel, title)
         page.wait_for_timeout(1500)
         assert visible_plots(page).count() >= 1, title
+        assert page.evaluate(LIVE_SCREEN) == (title if title in LIVE_TABS else None), title
         page.screenshot(path=str(SCREENSHOTS / f"{title.lower().replace(' ', '-')}.png"), full_page=True)
     open_tab(page, "Vehicle")
     assert "Table II" in page.inner_text("body")

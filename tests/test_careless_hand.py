@@ -142,11 +142,12 @@ LIVE_FIGURE = """() => {
 }"""
 
 
-def live_figure(page, timeout_s: float = 60.0):
-    """The live figure once it has stopped changing (two reads a second apart equal)."""
+def live_figure(page, screen: str, timeout_s: float = 60.0):
+    """The live figure once ``screen`` has drawn it (its layout.meta) and it has stopped changing (two reads a second apart equal)."""
     import time
 
-    page.wait_for_function(f"() => ({LIVE_FIGURE})() !== null", timeout=60_000)
+    page.wait_for_function(f"(screen) => {{ const f = ({LIVE_FIGURE})(); return f !== null && f.layout.meta && f.layout.meta.screen === screen; }}",
+                           arg=screen, timeout=60_000)
     previous, deadline = None, time.monotonic() + timeout_s
     while time.monotonic() < deadline:
         current = page.evaluate(LIVE_FIGURE)
@@ -174,12 +175,12 @@ def test_every_figure_equals_the_one_drawn_fresh_whatever_the_tab_order(server, 
     visited = fresh_page()
     for title in order:
         open_tab(visited, title)
-    after_tour = live_figure(visited)
+    after_tour = live_figure(visited, order[-1])
     visited.close()
 
     fresh = fresh_page()
     open_tab(fresh, order[-1])
-    drawn_fresh = live_figure(fresh)
+    drawn_fresh = live_figure(fresh, order[-1])
     fresh.close()
     assert after_tour["data"] == drawn_fresh["data"]
     assert after_tour["layout"] == drawn_fresh["layout"], sorted(set(after_tour["layout"]) ^ set(drawn_fresh["layout"]))

@@ -34,6 +34,9 @@ STYLE = """
 .vdm-dashboard.vdm-with-figure > .widget-tab { flex: 1 1 420px; max-width: 560px; }
 .vdm-dashboard.vdm-with-figure > .vdm-live { flex: 1 1 480px; }
 .vdm-dashboard:not(.vdm-with-figure) > .vdm-live { display: none !important; }  /* never across the whole page, even for a moment */
+/* a tab without the live figure chosen: the figure goes at once, in the page, not a kernel's answer later (on a busy
+   server the last screen's figure stayed beside the new tab for seconds) */
+.vdm-dashboard:has(> .widget-tab > * > .widget-box:not(.lm-mod-hidden):not(.vdm-live-screen)) > .vdm-live { display: none !important; }
 .vdm-live > *, .vdm-live .js-plotly-plot { flex: 1 1 auto; width: 100%; min-width: 0; }  /* the figure takes its column's width, not its own */
 .vdm-dashboard.vdm-controls-hidden.vdm-with-figure > .widget-tab { flex: 0 0 100%; max-width: none; }
 .vdm-dashboard.vdm-controls-hidden.vdm-with-figure > .widget-tab > .lm-TabPanel-stackedpanel, .vdm-dashboard.vdm-controls-hidden.vdm-with-figure > .widget-tab > .widget-tab-contents { display: none; }

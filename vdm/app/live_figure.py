@@ -203,6 +203,7 @@ class SharedFigure:
         widget = self.widget
         column = self._column
         figure.layout.width = column.width if column.width >= 200 else None  # its column's width, as the browser reports it
+        figure.layout.meta = {"screen": getattr(owner, "title", "")}  # which screen drew it (not drawn; read by the page's tests)
         layout = figure.layout.to_plotly_json()
         same_types = len(widget.data) == len(figure.data) and all(a.type == b.type for a, b in zip(widget.data, figure.data))
         points = self._plot_points(figure.layout)

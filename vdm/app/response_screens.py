@@ -50,6 +50,7 @@ class ResponseScreen(Screen):
     def __init__(self, session, speed: NumberControl, figure: SharedFigure):
         super().__init__(session)
         self.speed, self.shared = speed, figure
+        self.widget.add_class("vdm-live-screen")  # the page hides the live figure at once when another tab is chosen
 
     @property
     def figure(self) -> go.FigureWidget:
