@@ -69,6 +69,11 @@ const VARIANTS = {
   'without the natural-frequency marks': (f) => { f.layout.shapes = []; f.layout.annotations = (f.layout.annotations || []).filter(a => !/^f\\d/.test(a.text)); return f; },
   'first subplot only': (f) => { f.keep = f.data.map((t, i) => firstSubplot(t) ? i : -1).filter(i => i >= 0);
     f.layout.shapes = (f.layout.shapes || []).filter(s => s.yref === 'y domain'); delete f.layout.xaxis2; delete f.layout.yaxis2; f.layout.yaxis.domain = [0, 1]; return f; },
+  'second subplot overlaid on the first (own y-axis, right)': (f) => {
+    f.data.forEach((t) => { if (!firstSubplot(t)) t.xaxis = 'x'; });
+    f.layout.shapes = (f.layout.shapes || []).filter(s => s.yref === 'y domain');
+    const right = Object.assign({}, f.layout.yaxis2, {overlaying: 'y', side: 'right', anchor: 'x', showgrid: false}); delete right.domain;
+    delete f.layout.xaxis2; f.layout.yaxis2 = right; f.layout.yaxis.domain = [0, 1]; return f; },
   'one trace': (f) => { f.keep = [0]; f.layout.shapes = []; f.layout.annotations = []; f.layout.showlegend = false;
     delete f.layout.xaxis2; delete f.layout.yaxis2; f.layout.yaxis.domain = [0, 1]; return f; },
 };
@@ -85,7 +90,7 @@ async function figureTimes(title, variant, changes) {
   const keep = figure.keep || figure.data.map((_, i) => i);
   const sendX = title === 'Time response';  // a new speed moves the time grid; the frequency grid stays
   const plot = document.getElementById('plot'); Plotly.purge(plot);
-  const data = keep.map((i) => Object.assign(copy(source.data[i]), {x: typed(source.frames[0][i].x), y: typed(source.frames[0][i].y)}));
+  const data = keep.map((i) => Object.assign(copy(figure.data[i]), {x: typed(source.frames[0][i].x), y: typed(source.frames[0][i].y)}));
   await Plotly.newPlot(plot, data, figure.layout, {displaylogo: false, responsive: true});
   const times = [];
   for (let k = 1; k <= changes; k++) {
