@@ -20,10 +20,12 @@ import tempfile
 import time
 from pathlib import Path
 
+import psutil
 import pytest
 
 from hub_client import HubUser
 from hubs import Hub, passable_python, processes_of
+from vdm.server import ONE_THREAD_EACH
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -161,6 +163,10 @@ def test_a_value_change_is_answered_in_chromium_through_the_hub(hub, browser):
         box.press("Enter")
         page.wait_for_function("(before) => document.querySelector('.vdm-table-ii').innerText !== before", arg=before, timeout=60_000)
         assert page.inner_text(".vdm-table-ii") != before
+        kernels = [p for p in psutil.process_iter(["username", "cmdline"]) if p.info["username"] == name and "ipykernel_launcher" in " ".join(p.info["cmdline"] or [])]
+        assert kernels, f"no kernel of {name} found"
+        for kernel in kernels:  # one BLAS thread each: the students' kernels share the machine's cores
+            assert {k: kernel.environ().get(k) for k in ONE_THREAD_EACH} == dict.fromkeys(ONE_THREAD_EACH, "1")
     finally:
         page.close()
 

@@ -25,6 +25,7 @@ import websockets
 
 import vdm
 import visitors
+from vdm.server import ONE_THREAD_EACH
 from vdm.server.options import check_port_free
 from servers import free_port, running, serve_command, voila, wait_for_pool, wait_for_port
 from vdm.app import link
@@ -102,8 +103,9 @@ def test_the_default_cap_comes_from_memory():
 @pytest.mark.parametrize("stop_signal", [signal.SIGTERM, signal.SIGINT])
 def test_a_signal_stops_voila_and_every_kernel_within_10_s_and_frees_the_port(tmp_path, stop_signal):
     port = free_port()
+    unset = {name: value for name, value in os.environ.items() if name not in ONE_THREAD_EACH}  # as a teacher's shell, which sets none
     process = subprocess.Popen(serve_command(port, "--pool", "1"), stdin=subprocess.DEVNULL, stdout=open(tmp_path / "log", "w"),
-                               stderr=subprocess.STDOUT, start_new_session=True)
+                               stderr=subprocess.STDOUT, start_new_session=True, env=unset)
     try:
         wait_for_port(port, process)
         url = f"http://localhost:{port}/"
@@ -112,6 +114,8 @@ def test_a_signal_stops_voila_and_every_kernel_within_10_s_and_frees_the_port(tm
         wait_for_pool(url, 1)      # ... and the pool refilled: two kernels
         kernels = kernels_of(process.pid)
         assert len(kernels) == 2
+        for kernel in kernels:  # one BLAS thread each: a class's kernels share the cores
+            assert {name: kernel.environ().get(name) for name in ONE_THREAD_EACH} == dict.fromkeys(ONE_THREAD_EACH, "1")
         start = time.monotonic()
         process.send_signal(stop_signal)  # to the server alone, as systemd or a supervisor does
         process.wait(timeout=10)

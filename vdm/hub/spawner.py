@@ -20,6 +20,7 @@ from pathlib import Path
 from jupyterhub.spawner import LocalProcessSpawner
 from traitlets import Bool, Unicode
 
+from ..server import ONE_THREAD_EACH
 from .limits import CgroupLimits
 
 #: The dashboard notebook each user's server renders at /voila/render/dashboard.ipynb.
@@ -114,6 +115,8 @@ class VdmSpawner(LocalProcessSpawner):
         # the environment's own commands first: nbgrader runs alembic and jupyter as commands
         env["PATH"] = os.pathsep.join(filter(None, [str(Path(sys.executable).parent), env.get("PATH", os.defpath)]))
         env["JUPYTER_PATH"] = os.pathsep.join(filter(None, [str(Path(__file__).resolve().parent.parent / "app" / "share"), os.environ.get("JUPYTER_PATH")]))
+        for name in ONE_THREAD_EACH:  # the students' kernels share the machine's cores, as vdm serve's do
+            env.setdefault(name, os.environ.get(name, "1"))
         return env
 
 

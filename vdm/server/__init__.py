@@ -12,7 +12,9 @@ What the configuration changes from plain ``voila`` and why (measured on a
 - idle kernels whose page is closed are culled; page close shuts its kernel down;
 - read-only: no sources, no tracebacks, no files, offline template;
 - a cap on live visitors and an optional pool of preheated dashboards
-  (:mod:`vdm.server.app`).
+  (:mod:`vdm.server.app`);
+- one BLAS thread per kernel (:data:`ONE_THREAD_EACH`): every kernel's numpy would
+  otherwise start a thread per core, and a class's kernels share those cores.
 """
 
 from __future__ import annotations
@@ -22,7 +24,13 @@ from pathlib import Path
 
 from .options import DASHBOARD, OptionError, ServeOptions, check_port_free, default_max_users, machine_memory
 
-__all__ = ["DASHBOARD", "OptionError", "ServeOptions", "TEMPLATE_ROOT", "default_max_users", "serve", "voila_arguments"]
+__all__ = ["DASHBOARD", "ONE_THREAD_EACH", "OptionError", "ServeOptions", "TEMPLATE_ROOT", "default_max_users", "serve", "voila_arguments"]
+
+#: Thread counts set to 1 in every kernel's environment unless the one serving sets them. A kernel's products are
+#: small (at most 128 x 128 here); with OpenBLAS's default of a thread per core, n kernels on 2 cores run 2n busy
+#: threads. Measured (benchmarks/blas_threads.py, 2 cores, 17 Dec): 8 kernels at once, a value change 57 ms -> 43 ms
+#: and their whole work 23.5 s -> 14.5 s with one thread each; 2 kernels 0.63-0.76x; one kernel alone unchanged.
+ONE_THREAD_EACH = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 
 #: Folder holding ``voila/templates/vdm`` (put first on JUPYTER_PATH).
 TEMPLATE_ROOT = Path(__file__).resolve().parent.parent / "app" / "share"
@@ -62,7 +70,9 @@ def voila_arguments(options: ServeOptions) -> list[str]:
 
 
 def kernel_environment(options: ServeOptions) -> None:
-    """Set, in this process (kernels inherit it), the template path and where a pooled kernel asks for its request."""
+    """Set, in this process (kernels inherit it), the template path, one BLAS thread a kernel, and where a pooled kernel asks for its request."""
+    for name in ONE_THREAD_EACH:
+        os.environ.setdefault(name, "1")
     os.environ["JUPYTER_PATH"] = os.pathsep.join([str(TEMPLATE_ROOT), *filter(None, [os.environ.get("JUPYTER_PATH")])])
     if options.host not in ("", "0.0.0.0", "::", "localhost"):
         os.environ["VOILA_APP_IP"] = options.host  # voila.utils.wait_for_request connects here (default 127.0.0.1)
