@@ -23,7 +23,8 @@ import statistics
 import sys
 import time
 
-THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+from vdm.server import ONE_THREAD_EACH as THREAD_VARIABLES  # the settings vdm serve gives its kernels
+
 SPEEDS_KMH = [40 + 3 * k for k in range(12)]
 
 

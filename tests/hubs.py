@@ -17,8 +17,7 @@ from pathlib import Path
 import requests
 
 from hub_client import HubUser
-from servers import free_port, wait_for_port
-from vdm.server import ONE_THREAD_EACH
+from servers import free_port, wait_for_port, without_thread_settings
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -40,10 +39,9 @@ class Hub:
         self.teacher = f"vdmt{tag}t"
         self.folder, self.port = folder, free_port()
         (folder / "class.txt").write_text("# the test's class\n" + "\n".join(self.students) + "\n")
-        self.env = dict(os.environ, VDM_HUB_STATE=str(folder / "state"), VDM_HUB_CLASS_LIST=str(folder / "class.txt"), VDM_HUB_TEACHER=self.teacher,
+        # as a department's shell, which sets no BLAS thread count: the hub gives the students' kernels one thread each
+        self.env = dict(without_thread_settings(os.environ), VDM_HUB_STATE=str(folder / "state"), VDM_HUB_CLASS_LIST=str(folder / "class.txt"), VDM_HUB_TEACHER=self.teacher,
                         VDM_HUB_HOMES=str(folder / "homes"), VDM_HUB_IDLE_TIMEOUT=str(idle_timeout), VDM_HUB_CULL_EVERY=str(cull_every))
-        for name in ONE_THREAD_EACH:  # as a department's shell, which sets none: the hub gives the students' kernels one thread each
-            self.env.pop(name, None)
         if proxy:
             self.env["VDM_HUB_PROXY"] = proxy
         (folder / "homes").mkdir()

@@ -11,6 +11,8 @@ import sys
 import time
 from pathlib import Path
 
+from vdm.server import ONE_THREAD_EACH
+
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update", "--no-first-run", "--disable-sync"]
 LOCAL_PREFIXES = ("http://localhost", "http://127.0.0.1", "ws://localhost", "ws://127.0.0.1", "data:", "blob:", "about:")
@@ -108,3 +110,17 @@ def jupyterlab(root: Path, port: int | None = None, log: Path | None = None):
     ]
     with running(command, port, log=log, cwd=root):
         yield f"http://localhost:{port}/"
+
+
+def without_thread_settings(environ) -> dict:
+    """``environ`` less the BLAS thread settings (a teacher's shell sets none; the server must)."""
+    return {name: value for name, value in environ.items() if name not in ONE_THREAD_EACH}
+
+
+def thread_settings(process) -> dict:
+    """The BLAS thread settings in a running process's environment (``psutil.Process``; None where unset)."""
+    return {name: process.environ().get(name) for name in ONE_THREAD_EACH}
+
+
+ONE_THREAD = dict.fromkeys(ONE_THREAD_EACH, "1")
+"""What :func:`thread_settings` of every served kernel is."""

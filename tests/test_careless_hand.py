@@ -127,9 +127,8 @@ def test_beside_a_refused_speed_is_the_speed_in_use(page):
 
 LIVE_FIGURE = """() => {
     // the shared live figure (a FigureWidget) as the browser holds it: its data and layout, comparable
-    const gd = [...document.querySelectorAll('.js-plotly-plot')].filter(e => e.offsetParent !== null && e.closest('.widget-box'))
-        .find(e => e.closest('.jupyter-widgets') && !e.closest('.widget-output'));
-    if (!gd || !gd.data) return null;
+    const gd = document.querySelector('.vdm-live .js-plotly-plot');
+    if (!gd || gd.offsetParent === null || !gd.data) return null;
     const clean = (value) => JSON.parse(JSON.stringify(value, (key, v) => {
         if (key.startsWith('_') || key === 'uid' || key === 'datarevision') return undefined;
         if (ArrayBuffer.isView(v)) return Array.from(v).map(x => Math.round(x * 1e4) / 1e4);

@@ -25,7 +25,7 @@ import pytest
 
 from hub_client import HubUser
 from hubs import Hub, passable_python, processes_of
-from vdm.server import ONE_THREAD_EACH
+from servers import ONE_THREAD, thread_settings
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -166,7 +166,7 @@ def test_a_value_change_is_answered_in_chromium_through_the_hub(hub, browser):
         kernels = [p for p in psutil.process_iter(["username", "cmdline"]) if p.info["username"] == name and "ipykernel_launcher" in " ".join(p.info["cmdline"] or [])]
         assert kernels, f"no kernel of {name} found"
         for kernel in kernels:  # one BLAS thread each: the students' kernels share the machine's cores
-            assert {k: kernel.environ().get(k) for k in ONE_THREAD_EACH} == dict.fromkeys(ONE_THREAD_EACH, "1")
+            assert thread_settings(kernel) == ONE_THREAD
     finally:
         page.close()
 

@@ -25,9 +25,8 @@ import websockets
 
 import vdm
 import visitors
-from vdm.server import ONE_THREAD_EACH
 from vdm.server.options import check_port_free
-from servers import free_port, running, serve_command, voila, wait_for_pool, wait_for_port
+from servers import ONE_THREAD, free_port, running, serve_command, thread_settings, voila, wait_for_pool, wait_for_port, without_thread_settings
 from vdm.app import link
 
 PAPER_MASS = vdm.presets.paper().mass
@@ -103,9 +102,8 @@ def test_the_default_cap_comes_from_memory():
 @pytest.mark.parametrize("stop_signal", [signal.SIGTERM, signal.SIGINT])
 def test_a_signal_stops_voila_and_every_kernel_within_10_s_and_frees_the_port(tmp_path, stop_signal):
     port = free_port()
-    unset = {name: value for name, value in os.environ.items() if name not in ONE_THREAD_EACH}  # as a teacher's shell, which sets none
     process = subprocess.Popen(serve_command(port, "--pool", "1"), stdin=subprocess.DEVNULL, stdout=open(tmp_path / "log", "w"),
-                               stderr=subprocess.STDOUT, start_new_session=True, env=unset)
+                               stderr=subprocess.STDOUT, start_new_session=True, env=without_thread_settings(os.environ))
     try:
         wait_for_port(port, process)
         url = f"http://localhost:{port}/"
@@ -115,7 +113,7 @@ def test_a_signal_stops_voila_and_every_kernel_within_10_s_and_frees_the_port(tm
         kernels = kernels_of(process.pid)
         assert len(kernels) == 2
         for kernel in kernels:  # one BLAS thread each: a class's kernels share the cores
-            assert {name: kernel.environ().get(name) for name in ONE_THREAD_EACH} == dict.fromkeys(ONE_THREAD_EACH, "1")
+            assert thread_settings(kernel) == ONE_THREAD
         start = time.monotonic()
         process.send_signal(stop_signal)  # to the server alone, as systemd or a supervisor does
         process.wait(timeout=10)
