@@ -5,7 +5,8 @@ plotly figure and one slider updating a one-trace FigureWidget) from ONE Voila
 server with the project's configuration, in the same run, and prints:
 
 1. time from opening the URL to the first screen's figures drawn and controls live;
-2. time from a value change (typed, Enter) to its figure redrawn (plotly_afterplot),
+2. time from a value change (typed, Enter) to its figure redrawn (``plotly_afterplot`` after
+   a full redraw, ``plotly_transitioned`` after the curves alone are redrawn on kept axes),
    on the Time response and Frequency response screens, median and 95th percentile;
 3. bytes transferred to open the page and visit all six screens (HTTP bodies as
    encoded on the wire plus websocket frames received).
@@ -38,7 +39,12 @@ DASHBOARD_TABS = ["Vehicle", "Track", "Time response", "Frequency response", "An
 WATCH_REDRAWS = """() => {
   window.__afterplot = 0;
   for (const gd of document.querySelectorAll('.js-plotly-plot')) {
-    if (!gd.__vdm_watched && gd.on) { gd.on('plotly_afterplot', () => { window.__afterplot = performance.now(); }); gd.__vdm_watched = true; }
+    if (!gd.__vdm_watched && gd.on) {
+      const drawn = (kind) => () => { window.__afterplot = performance.now(); window.__drawn = kind; };
+      gd.on('plotly_afterplot', drawn('full'));  // a full redraw (Plotly.react, update, restyle) ends with it
+      gd.on('plotly_transitioned', drawn('curves'));  // a redraw of the curves alone (Plotly.animate, steady axes) ends with it
+      gd.__vdm_watched = true;
+    }
   }
 }"""
 
@@ -60,8 +66,11 @@ CONTROL_READY = "() => document.querySelectorAll('.js-plotly-plot .main-svg').le
 DASHBOARD_READY = "() => document.querySelector('.js-plotly-plot .main-svg') !== null && document.querySelector('.widget-text input') !== null"
 
 
-def redraw_times(page, input_locator, values):
-    """Seconds from typing a value (and Enter) to the next plotly_afterplot."""
+def redraw_times(page, input_locator, values, kinds=None):
+    """Seconds from typing a value (and Enter) to the figure's next redraw (plotly_afterplot or plotly_transitioned).
+
+    ``kinds``, if given, gets each redraw's kind: "full", or "curves" (the curves alone, on kept axes).
+    """
     times = []
     page.wait_for_timeout(2000)  # the page's widgets finish connecting after the first draw; a change sent earlier can be lost
     for value in values:
@@ -71,6 +80,8 @@ def redraw_times(page, input_locator, values):
         input_locator.press("Enter")
         page.wait_for_function("(start) => window.__afterplot > start", arg=start, timeout=30_000, polling="raf")
         times.append((page.evaluate("window.__afterplot") - start) / 1000)
+        if kinds is not None:
+            kinds.append(page.evaluate("window.__drawn"))
         page.wait_for_timeout(150)
     return times
 
@@ -133,11 +144,12 @@ def main(argv=None) -> int:
 
         page, _ = open_and_time(browser, dashboard_url, DASHBOARD_READY)
         open_tab(page, "Time response")
-        time_redraw = redraw_times(page, page.locator(".widget-text:visible input").first, [40 + 3 * k for k in range(args.changes)])
+        kinds = {"time response": [], "frequency response": []}
+        time_redraw = redraw_times(page, page.locator(".widget-text:visible input").first, [40 + 3 * k for k in range(args.changes)], kinds["time response"])
         open_tab(page, "Frequency response")
         page.locator("select:visible").first.select_option(label="road at the vehicle speed (rear delayed L/V)")
         page.wait_for_timeout(1500)
-        frequency_redraw = redraw_times(page, page.locator(".widget-text:visible input").first, [41 + 3 * k for k in range(args.changes)])
+        frequency_redraw = redraw_times(page, page.locator(".widget-text:visible input").first, [41 + 3 * k for k in range(args.changes)], kinds["frequency response"])
         page.close()
         results["redraw"] = {"control": control_redraw, "time response": time_redraw, "frequency response": frequency_redraw}
 
@@ -163,6 +175,10 @@ def main(argv=None) -> int:
         times = results["redraw"][name]
         print(f"   {name:<18} median {1000 * statistics.median(times):6.0f} ms, p95 {1000 * percentile(times, 0.95):6.0f} ms, "
               f"median ratio {statistics.median(times) / statistics.median(control):.2f} (target <= 1.5, p95 < 150 ms)")
+        full = [t for t, kind in zip(times, kinds[name]) if kind == "full"]
+        curves = [t for t, kind in zip(times, kinds[name]) if kind == "curves"]
+        print(f"   {'':<18} curves alone on kept axes {len(curves)} times" + (f" (median {1000 * statistics.median(curves):.0f} ms)" if curves else "")
+              + f", full redraws {len(full)}" + (f" (median {1000 * statistics.median(full):.0f} ms)" if full else ""))
     for name, totals in results["bytes"].items():
         total = totals["http"] + totals["websocket"]
         print(f"3. bytes, {name:<9}: {total / 1e6:6.2f} MB (HTTP {totals['http'] / 1e6:.2f} MB + websocket {totals['websocket'] / 1e6:.2f} MB; largest frames "

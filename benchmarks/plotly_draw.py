@@ -10,7 +10,10 @@ frequency response). Baseline, in the same page and run: the control page's figu
 trace of 2000 samples, its y restyled). Printed for each: the median time from the call
 to ``plotly_afterplot`` and its ratio to the control's, for the whole figure and for the
 same figure stripped of one part at a time (its legend, its marks of the natural
-frequencies, its second subplot, all but one trace), so the cost of each part is seen.
+frequencies, its second subplot, all but one trace), so the cost of each part is seen;
+and the whole figure with its curves alone redrawn (``Plotly.animate`` without a redraw,
+to ``plotly_transitioned``), as the dashboard does while the axes keep their ranges
+(``vdm.app.steady_axes``; the layout carries the ranges the dashboard gave its axes).
 
 Run: ``.venv/bin/python benchmarks/plotly_draw.py [--rounds 4 --changes 12]`` (about 1 minute).
 """
@@ -65,6 +68,7 @@ const firstSubplot = (t) => (t.yaxis || 'y') === 'y';
 // one part of the figure taken away at a time; each returns the figure and the indexes of the traces it keeps
 const VARIANTS = {
   'whole figure': (f) => f,
+  'whole figure, curves alone redrawn (Plotly.animate, no redraw)': (f) => { f.curvesOnly = true; return f; },
   'without its legend': (f) => { f.layout.showlegend = false; return f; },
   'without the natural-frequency marks': (f) => { f.layout.shapes = []; f.layout.annotations = (f.layout.annotations || []).filter(a => !/^f\\d/.test(a.text)); return f; },
   'first subplot only': (f) => { f.keep = f.data.map((t, i) => firstSubplot(t) ? i : -1).filter(i => i >= 0);
@@ -79,12 +83,15 @@ const VARIANTS = {
 };
 const typed = (values) => Float32Array.from(values);  // the FigureWidget's float32 buffers
 const settle = () => new Promise((resolve) => setTimeout(resolve, 30));
-async function timed(plot, change) {
+async function timed(plot, change, event = 'plotly_afterplot') {
   await settle();
   const start = performance.now();
-  await new Promise((resolve) => { plot.once('plotly_afterplot', resolve); change(); });
+  await new Promise((resolve) => { plot.once(event, resolve); change(); });
   return performance.now() - start;
 }
+// the dashboard's way while the axes keep their ranges (vdm.app.steady_axes): the FigureWidget's Plotly.animate
+// with vdm.app.live_figure.CURVES_ONLY, which ends with plotly_transitioned, not plotly_afterplot
+const CURVES_ONLY = {transition: {duration: 0, easing: 'linear'}, frame: {duration: 0, redraw: false}};
 async function figureTimes(title, variant, changes) {
   const source = FIGURES[title], figure = VARIANTS[variant](copy(source));
   const keep = figure.keep || figure.data.map((_, i) => i);
@@ -97,7 +104,11 @@ async function figureTimes(title, variant, changes) {
     const frame = keep.map((i) => source.frames[k % source.frames.length][i]);
     const style = {y: frame.map((t) => typed(t.y))};
     if (sendX) style.x = frame.map((t) => typed(t.x));
-    times.push(await timed(plot, () => Plotly.update(plot, style, {}, frame.map((_, j) => j))));
+    const traces = frame.map((_, j) => j);
+    if (figure.curvesOnly) {
+      const data = traces.map((j) => Object.fromEntries(Object.keys(style).map((key) => [key, style[key][j]])));
+      times.push(await timed(plot, () => Plotly.animate(plot, {data, traces}, CURVES_ONLY), 'plotly_transitioned'));
+    } else times.push(await timed(plot, () => Plotly.update(plot, style, {}, traces)));
   }
   return times;
 }

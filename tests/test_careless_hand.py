@@ -7,6 +7,7 @@ from __future__ import annotations
 import base64
 import json
 
+import numpy as np
 import pytest
 
 from servers import voila
@@ -183,6 +184,84 @@ def test_every_figure_equals_the_one_drawn_fresh_whatever_the_tab_order(server, 
     fresh.close()
     assert after_tour["data"] == drawn_fresh["data"]
     assert after_tour["layout"] == drawn_fresh["layout"], sorted(set(after_tour["layout"]) ^ set(drawn_fresh["layout"]))
+
+
+DRAWN_CURVES = """() => {
+    // the live figure's curves as drawn (SVG paths), its axis ranges and the y its hover reads (calcdata)
+    const gd = document.querySelector('.vdm-live .js-plotly-plot');
+    const paths = (root) => [...root.querySelectorAll('.scatterlayer .js-line')].map(p => p.getAttribute('d'));
+    const ranges = Object.fromEntries(Object.keys(gd._fullLayout).filter(k => /^[xy]axis\\d*$/.test(k)).map(k => [k, gd._fullLayout[k].range]));
+    return {paths: paths(gd), ranges, ticks: [...gd.querySelectorAll('.ytick text')].map(t => t.textContent),
+            hover_y: gd.calcdata[0].map(point => point.y), data_y: Array.from(gd.data[0].y)};
+}"""
+
+DRAWN_FRESH = """async () => {
+    // the same data and layout drawn as a new plot, in a new element of the same size: its curves' paths
+    const gd = document.querySelector('.vdm-live .js-plotly-plot');
+    const fresh = document.createElement('div');
+    document.body.appendChild(fresh);
+    await Plotly.newPlot(fresh, structuredClone(gd.data), structuredClone(gd.layout));
+    const paths = [...fresh.querySelectorAll('.scatterlayer .js-line')].map(p => p.getAttribute('d'));
+    Plotly.purge(fresh); fresh.remove();
+    return paths;
+}"""
+
+
+def test_a_small_speed_change_redraws_the_curves_alone_and_they_are_drawn_as_a_new_plot_would_be(page):
+    """A change that keeps the axes' ranges is drawn as the curves alone (Plotly.animate, no redraw of the axes,
+    legend or marks): the ranges and tick labels stay, the curves move, and they are exactly the curves a new plot
+    of the same data draws; the hover reads the new values; no page error."""
+    open_tab(page, "Frequency response")
+    choose(page, "excitation", "road at the vehicle speed (rear delayed L/V)")
+    type_in(page, "vehicle speed", "60")
+    live_figure(page, "Frequency response")
+    before = page.evaluate(DRAWN_CURVES)
+    page.evaluate("""() => { const gd = document.querySelector('.vdm-live .js-plotly-plot'); window.__redraws = [];
+        for (const name of ['plotly_afterplot', 'plotly_transitioned']) gd.on(name, () => window.__redraws.push(name)); }""")
+    type_in(page, "vehicle speed", "62")
+    eventually(page, lambda: page.evaluate(DRAWN_CURVES)["data_y"] != before["data_y"], "the curves at 62 km/h")
+    page.wait_for_timeout(500)
+    after = page.evaluate(DRAWN_CURVES)
+    assert page.evaluate("window.__redraws") == ["plotly_transitioned"]  # the curves alone, no full redraw
+    assert after["ranges"] == before["ranges"] and after["ticks"] == before["ticks"]
+    assert after["paths"][0] != before["paths"][0]
+    assert after["hover_y"] == pytest.approx(after["data_y"], rel=1e-6)
+    assert after["paths"] == page.evaluate(DRAWN_FRESH)
+    assert page.errors == []
+
+
+def test_speeds_typed_in_a_hurry_end_on_the_last_one_drawn_as_a_new_plot_would_be(page):
+    """Speeds typed one after another without waiting (some keep the axes, some refit them: curves-alone and full
+    redraws interleaved in the page): the figure ends on the last speed's curves, on the kernel's axes, drawn as a
+    new plot of the same data would be."""
+    from vdm.app.dashboard import Dashboard
+
+    speeds = [45, 95, 47, 130, 52, 54]
+    open_tab(page, "Frequency response")
+    choose(page, "excitation", "road at the vehicle speed (rear delayed L/V)")
+    live_figure(page, "Frequency response")
+    box = field(page, "vehicle speed")
+    for speed in speeds:
+        box.fill(str(speed))
+        box.press("Enter")
+    width = page.evaluate("document.querySelector('.vdm-live .js-plotly-plot')._fullLayout.width")
+
+    kernel = Dashboard()  # the same steps in this process: the data and ranges the kernel ends with
+    kernel.live_figure._column.width = width
+    kernel.select("Frequency response")
+    screen = next(s for s in kernel.screens if s.title == "Frequency response")
+    screen.excitation.label = "road at the vehicle speed (rear delayed L/V)"
+    for speed in speeds:
+        screen.speed.text.value = str(speed)
+    expected = np.asarray(kernel.live_figure.widget.data[0].y, dtype=float)
+    eventually(page, lambda: len(page.evaluate(DRAWN_CURVES)["data_y"]) == expected.size
+               and np.allclose(page.evaluate(DRAWN_CURVES)["data_y"], expected, rtol=1e-6), "the curves at the last speed")
+    page.wait_for_timeout(SETTLE_MS)
+    drawn = page.evaluate(DRAWN_CURVES)
+    assert drawn["ranges"]["yaxis"] == pytest.approx(list(kernel.live_figure.widget.layout.yaxis.range), rel=1e-6)
+    assert drawn["hover_y"] == pytest.approx(drawn["data_y"], rel=1e-6)
+    assert drawn["paths"] == page.evaluate(DRAWN_FRESH)
+    assert page.errors == []
 
 
 def choose(page, description: str, option: str) -> None:

@@ -4,8 +4,10 @@ only what changed (issue 11: a value change redrawn fast)."""
 import numpy as np
 import plotly.graph_objects as go
 import pytest
+from plotly.subplots import make_subplots
 
 from vdm.app.live_figure import SharedFigure, envelope
+from vdm.app.steady_axes import FRESH_PAD, GROWTH_PAD, fitted_ranges, plan_axes
 
 
 def test_envelope_keeps_every_extreme_and_at_most_one_sample_per_pixel():
@@ -41,16 +43,27 @@ def test_envelope_keeps_gaps():
     assert np.nanmax(shown_y) == pytest.approx(np.nanmax(y))
 
 
-def _messages(widget):
-    """Record the restyle data the widget sends to the browser (plotly's own message methods)."""
+def _messages(widget, calls=None):
+    """Record the restyle data the widget sends to the browser (plotly's own message methods).
+
+    ``calls``, if given, gets each message whole: ("update", restyle, relayout) or ("animate", styles, layout, options).
+    """
     sent = []
-    original = widget._send_update_msg
+    update, animate = widget._send_update_msg, widget._send_animate_msg
 
     def record(restyle_data, relayout_data, trace_indexes=None, source_view_id=None):
         sent.append(set(restyle_data))
-        return original(restyle_data, relayout_data, trace_indexes, source_view_id)
+        if calls is not None:
+            calls.append(("update", restyle_data, relayout_data))
+        return update(restyle_data, relayout_data, trace_indexes, source_view_id)
 
-    widget._send_update_msg = record
+    def record_animate(styles_data, relayout_data, trace_indexes, animation_opts):
+        sent.append(set().union(*styles_data) if styles_data else set())
+        if calls is not None:
+            calls.append(("animate", styles_data, relayout_data, animation_opts))
+        return animate(styles_data, relayout_data, trace_indexes, animation_opts)
+
+    widget._send_update_msg, widget._send_animate_msg = record, record_animate
     return sent
 
 
@@ -68,3 +81,83 @@ def test_a_change_of_y_alone_sends_y_alone_and_markers_are_not_thinned():
     points = go.Figure(go.Scatter(x=np.random.default_rng(1).random(1600), y=np.arange(1600.0), mode="markers"))
     shared.show(object(), points)
     assert len(shared.widget.data[0].x) == 1600  # a map of designs is not a curve: every point stays
+
+
+# --- steady axes: the ranges kept while the curves change a little (vdm.app.steady_axes) ---
+
+def _line_figure(x, *ys, **layout):
+    return go.Figure([go.Scatter(x=x, y=y) for y in ys], layout=layout)
+
+
+def test_fresh_ranges_pad_y_by_five_percent_and_draw_x_edge_to_edge():
+    x = np.linspace(0.0, 8.0, 401)
+    y = 3.0 + 2.0 * np.sin(x)  # from 1 to 5
+    figure = _line_figure(x, y)
+    ranges = fitted_ranges(plan_axes(figure), [(x, y)])
+    assert ranges["xaxis"] == pytest.approx([0.0, 8.0])
+    span = y.max() - y.min()  # about 4
+    assert ranges["yaxis"] == pytest.approx([y.min() - FRESH_PAD * span, y.max() + FRESH_PAD * span], rel=1e-12)
+
+
+def test_a_log_axis_range_is_in_decades_of_the_positive_data():
+    f = np.linspace(0.0, 100.0, 1001)  # 0 Hz cannot be drawn on a log axis
+    figure = _line_figure(f, 1 + f, xaxis_type="log")
+    ranges = fitted_ranges(plan_axes(figure), [(f, 1 + f)])
+    assert ranges["xaxis"] == pytest.approx([-1.0, 2.0])  # 0.1 Hz (the first positive sample) to 100 Hz
+
+
+def test_a_kept_range_stays_while_the_data_fill_half_of_it_and_grows_only_where_they_left_it():
+    x = np.linspace(0.0, 1.0, 101)
+    plan = plan_axes(_line_figure(x, x))
+    kept = fitted_ranges(plan, [(x, np.sin(6 * x))])
+    low, high = kept["yaxis"]
+    assert fitted_ranges(plan, [(x, 0.9 * np.sin(6 * x))], kept) == kept  # inside and filling 90 %: the same range
+    shrunk = 0.3 * np.sin(6 * x)
+    assert fitted_ranges(plan, [(x, shrunk)], kept)["yaxis"] == pytest.approx(fitted_ranges(plan, [(x, shrunk)])["yaxis"])  # under half: fitted afresh
+    grown = np.sin(6 * x) + 0.5 * x  # its top rises above the range, its bottom stays inside
+    wider = fitted_ranges(plan, [(x, grown)], kept)["yaxis"]
+    assert wider[0] == low  # the side it did not leave is kept
+    assert wider[1] == pytest.approx(grown.max() + GROWTH_PAD * (grown.max() - grown.min()))
+    longer = np.linspace(0.0, 2.0, 101)
+    assert fitted_ranges(plan, [(longer, np.sin(6 * x))], kept)["xaxis"] == pytest.approx([0.0, 2.0 + GROWTH_PAD * 2.0])
+
+
+def test_shared_axes_get_one_range_and_figures_that_are_not_lines_keep_plotly_autorange():
+    t = np.linspace(0.0, 2.0, 201)
+    figure = make_subplots(rows=2, cols=1, shared_xaxes=True)
+    figure.add_trace(go.Scatter(x=t, y=np.sin(t)), row=1, col=1)
+    figure.add_trace(go.Scatter(x=t[:101], y=10 * np.cos(t[:101])), row=2, col=1)
+    ranges = fitted_ranges(plan_axes(figure), [(t, np.sin(t)), (t[:101], 10 * np.cos(t[:101]))])
+    assert ranges["xaxis"] == ranges["xaxis2"] == pytest.approx([0.0, 2.0])
+    assert ranges["yaxis2"][1] == pytest.approx(10 + FRESH_PAD * (10 - 10 * np.cos(1.0)))
+    assert plan_axes(go.Figure(go.Scatter(x=t, y=t, mode="markers"))) is None
+    assert plan_axes(go.Figure(go.Heatmap(z=[[1, 2], [3, 4]]))) is None
+    assert fitted_ranges(plan_axes(_line_figure(t, t)), [(t, np.full_like(t, np.nan))]) is None  # nothing to fit
+    assert fitted_ranges(plan_axes(_line_figure(t, t)), [(t, np.zeros_like(t))])["yaxis"] == [-1.0, 1.0]  # a flat line: a band
+
+
+def test_a_change_inside_the_axes_redraws_the_curves_alone_and_one_outside_refits_them():
+    shared, owner = SharedFigure(), object()
+    x = np.linspace(0, 5, 1001)
+    shared.show(owner, _line_figure(x, np.sin(x)), key="k")
+    layout = shared.widget.layout
+    first = list(layout.yaxis.range)
+    assert layout.yaxis.autorange is False and first == pytest.approx([-1.1, 1.1], abs=2e-3)
+    calls = []
+    _messages(shared.widget, calls)
+    assert shared.update_data(owner, "k", [(x, 0.8 * np.sin(x))])  # inside: Plotly.animate, the traces alone
+    kind, styles, relayout, options = calls[-1]
+    assert kind == "animate" and set(styles[0]) == {"y"} and relayout == {}
+    assert options["frame"]["redraw"] is False and options["transition"]["duration"] == 0
+    assert list(shared.widget.layout.yaxis.range) == first
+    assert shared.update_data(owner, "k", [(x, 2 * np.sin(x))])  # outside: data and new ranges, one full redraw
+    kind, restyle, relayout = calls[-1]
+    assert kind == "update" and set(restyle) == {"y"} and relayout["yaxis.range"][1] > 2
+    shared.refit()  # the screen shown again: fitted afresh, as a fresh drawing
+    assert shared.update_data(owner, "k", [(x, 0.8 * np.sin(x))])
+    assert list(shared.widget.layout.yaxis.range) == pytest.approx([-0.88, 0.88], abs=2e-3)
+    assert calls[-1][0] == "update"
+    shared.widget.layout.yaxis.autorange = True  # the page's Autoscale button, as the FigureWidget syncs it back
+    assert shared.update_data(owner, "k", [(x, 0.7 * np.sin(x))])  # inside the kept range, yet fitted afresh
+    assert calls[-1][0] == "update" and list(shared.widget.layout.yaxis.range) == pytest.approx([-0.77, 0.77], abs=2e-3)
+    assert shared.widget.layout.yaxis.autorange is False

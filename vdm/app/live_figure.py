@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import json
+from contextlib import contextmanager
 
 import ipywidgets as w
 import numpy as np
 import plotly.graph_objects as go
 import plotly.utils
 
+from .steady_axes import fitted_ranges, plan_axes
 from .widgets import FIGURE_CONFIG
 
 __all__ = ["SharedFigure", "display_precision", "envelope"]
@@ -118,6 +120,34 @@ def _column_width_widget():
     return ColumnWidth()
 
 
+CURVES_ONLY = {"transition": {"duration": 0, "easing": "linear"}, "frame": {"duration": 0, "redraw": False}}
+"""``Plotly.animate`` options that draw new trace data at once and redraw nothing else (axes, legend, shapes, annotations)."""
+
+
+@contextmanager
+def curves_only(widget: go.FigureWidget):
+    """Like ``widget.batch_animate(duration=0)``, but the browser redraws the changed traces alone.
+
+    plotly's own ``batch_animate`` asks for a full redraw after the (zero-length)
+    transition, which costs as much as ``batch_update``; with ``frame.redraw``
+    False plotly.js moves the traces only, so the axes must keep their ranges
+    (:mod:`vdm.app.steady_axes`). This uses the FigureWidget's private
+    ``_perform_batch_animate`` (plotly 5 to 7); where it is missing, a plain
+    ``batch_update`` is used.
+    """
+    perform = getattr(widget, "_perform_batch_animate", None)
+    if perform is None or widget._in_batch_mode:
+        with widget.batch_update():
+            yield
+        return
+    widget._in_batch_mode = True
+    try:
+        yield
+    finally:
+        widget._in_batch_mode = False
+        perform(CURVES_ONLY)
+
+
 class SharedFigure:
     """One live ``FigureWidget`` that several screens take turns to draw into.
 
@@ -143,6 +173,9 @@ class SharedFigure:
         self.key = None
         self._layout: dict | None = None
         self._styles: list[dict] = []
+        self._axes = None  # the shown figure's AxesPlan, if its axes keep their ranges (steady_axes)
+        self._ranges: dict[str, list[float]] | None = None  # the ranges its axes were given
+        self._refit = False
 
     @property
     def widget(self) -> go.FigureWidget:
@@ -177,19 +210,43 @@ class SharedFigure:
         if y is not None:
             trace.y = display_precision(y)
 
+    def _apply_ranges(self, ranges: dict[str, list[float]] | None) -> None:
+        """Give the widget's axes ``ranges`` (None: plotly's autorange again) and note them in the layout shown."""
+        for axis in ranges or self._ranges or {}:
+            setting = {"range": ranges[axis], "autorange": False} if ranges else {"range": None, "autorange": True}
+            self.widget.layout[axis].update(setting)
+            if self._layout is not None:
+                self._layout.setdefault(axis, {}).update(setting)
+        self._ranges = ranges
+
+    def refit(self) -> None:
+        """Fit the axes to the data afresh at the next draw (a screen shown again starts from its own scale)."""
+        self._refit = True
+
     def update_data(self, owner, key, series) -> bool:
         """Fast path: if ``owner`` drew the figure now shown with the same ``key``
         (everything but the data), send only the new data of each trace
         (its :func:`envelope` at the plot's width; y alone when x is unchanged).
 
+        If the axes keep their ranges (:func:`~vdm.app.steady_axes.fitted_ranges`),
+        the browser redraws the curves alone (:func:`curves_only`); else the data
+        and the new ranges are sent together and the figure is redrawn.
         Returns False (nothing sent) when a full :meth:`show` is needed.
         """
         if self.owner is not owner or key is None or key != self.key or len(series) != len(self.widget.data) or not series:
             return False
-        points = self._plot_points(self.widget.layout)
-        with self.widget.batch_update():
-            for trace, (x, y) in zip(self.widget.data, series):
-                self._send(trace, *_thinned({"type": trace.type, "mode": trace.mode}, x, y, points))
+        widget, points = self.widget, self._plot_points(self.widget.layout)
+        data = [_thinned({"type": trace.type, "mode": trace.mode}, x, y, points) for trace, (x, y) in zip(widget.data, series)]
+        # The page's Autoscale button or a double click gives an axis plotly's autorange (synced back here): fit afresh.
+        autoscaled = any(widget.layout[axis].autorange is not False for axis in self._ranges or {})
+        ranges = fitted_ranges(self._axes, data, None if self._refit or autoscaled else self._ranges) if self._axes is not None else None
+        kept = ranges is not None and ranges == self._ranges and not autoscaled
+        with (curves_only(widget) if kept else widget.batch_update()):
+            for trace, values in zip(widget.data, data):
+                self._send(trace, *values)
+            if not kept:
+                self._apply_ranges(ranges)
+        self._refit = False
         return True
 
     def show(self, owner, figure: go.Figure, key=None) -> None:
@@ -204,11 +261,15 @@ class SharedFigure:
         column = self._column
         figure.layout.width = column.width if column.width >= 200 else None  # its column's width, as the browser reports it
         figure.layout.meta = {"screen": getattr(owner, "title", "")}  # which screen drew it (not drawn; read by the page's tests)
-        layout = figure.layout.to_plotly_json()
         same_types = len(widget.data) == len(figure.data) and all(a.type == b.type for a, b in zip(widget.data, figure.data))
         points = self._plot_points(figure.layout)
         specs = [trace.to_plotly_json() for trace in figure.data]
         data = [_thinned(spec, spec.pop("x", None), spec.pop("y", None), points) for spec in specs]
+        self._axes = plan_axes(figure)
+        self._ranges, self._refit = fitted_ranges(self._axes, data) if self._axes is not None else None, False
+        for axis, axis_range in (self._ranges or {}).items():
+            figure.layout[axis].update(range=axis_range, autorange=False)
+        layout = figure.layout.to_plotly_json()
         specs = [json.dumps(spec, cls=plotly.utils.PlotlyJSONEncoder, sort_keys=True) for spec in specs]  # comparable, arrays included
         with widget.batch_update():
             if same_types and self.owner is owner:

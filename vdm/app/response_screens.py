@@ -59,6 +59,7 @@ class ResponseScreen(Screen):
     def show(self) -> None:
         if self.built and self.shared.owner is not self:
             self.stale = True  # the shared figure shows the other screen's plot
+        self.shared.refit()  # a screen shown again is drawn on axes fitted to it, as when drawn fresh
         super().show()
 
     def draw(self, key, series, make_figure) -> None:
