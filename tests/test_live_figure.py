@@ -43,6 +43,16 @@ def test_envelope_keeps_gaps():
     assert np.nanmax(shown_y) == pytest.approx(np.nanmax(y))
 
 
+def test_curves_on_one_grid_are_thinned_together_as_each_alone():
+    x = np.linspace(0.0, 10.0, 2001)
+    ys = np.array([np.sin(3 * x), np.cos(7 * x) * x, np.where(x < 2, np.nan, x)])
+    together_x, together = envelope(x, ys, 300)
+    for y, thinned in zip(ys, together):
+        alone_x, alone = envelope(x, y, 300)
+        np.testing.assert_array_equal(together_x, alone_x)
+        np.testing.assert_array_equal(thinned, alone)
+
+
 def _messages(widget, calls=None):
     """Record the restyle data the widget sends to the browser (plotly's own message methods).
 

@@ -42,8 +42,10 @@ def envelope(x, y, points: int):
 
     Parameters
     ----------
-    x, y : array_like
-        The curve, equal lengths, x increasing (any unit).
+    x : array_like
+        The samples' x, increasing (any unit), length n.
+    y : array_like
+        One curve (length n) or several on the same x (shape (curves, n)).
     points : int
         Most samples to return (the plot area's width in pixels, >= 2).
     """
@@ -52,26 +54,40 @@ def envelope(x, y, points: int):
         return x, y
     run = -(-len(x) // (points // 2))  # samples per run (ceiling)
     runs = -(-len(x) // run)  # at most points // 2; the last run padded with its end value
-    padded = np.pad(y, (0, runs * run - len(y)), mode="edge").reshape(runs, run)
-    low = np.argmin(np.where(np.isnan(padded), np.inf, padded), axis=1)
-    high = np.argmax(np.where(np.isnan(padded), -np.inf, padded), axis=1)
-    first, second = np.minimum(low, high), np.maximum(low, high)
-    rows = np.arange(runs)
-    starts = rows * run
-    ends = np.minimum(starts + run - 1, len(x) - 1)
-    thinned_x = np.column_stack([x[starts], x[ends]]).ravel()
-    thinned_y = np.column_stack([padded[rows, first], padded[rows, second]]).ravel()
+    curves = y.shape[:-1]
+    padded = np.pad(y, [(0, 0)] * len(curves) + [(0, runs * run - len(x))], mode="edge").reshape(*curves, runs, run)
+    low = np.argmin(np.where(np.isnan(padded), np.inf, padded), axis=-1)
+    high = np.argmax(np.where(np.isnan(padded), -np.inf, padded), axis=-1)
+    pair = np.stack([np.minimum(low, high), np.maximum(low, high)], axis=-1)  # first-reached extreme, then the other
+    thinned_y = np.take_along_axis(padded, pair, axis=-1).reshape(*curves, 2 * runs)
+    starts = np.arange(runs) * run
+    thinned_x = np.column_stack([x[starts], x[np.minimum(starts + run - 1, len(x) - 1)]]).ravel()
     return thinned_x, thinned_y
 
 
-def _thinned(trace: dict, x, y, points: int):
-    """``envelope(x, y, points)`` for a line (mode "lines" or unset: plotly draws a long scatter as lines; x increasing); any other trace (markers, a map) as it is."""
-    if x is None or y is None or (trace.get("mode") or "lines") != "lines" or trace.get("type", "scatter") != "scatter":
-        return x, y
-    x_values = np.asarray(x)
-    if x_values.ndim != 1 or not np.all(np.diff(x_values.astype(float)) > 0):
-        return x, y
-    return envelope(x_values, y, points)
+def _is_line(trace: dict) -> bool:
+    """A line trace (mode "lines" or unset: plotly draws a long scatter as lines); markers or a map are not thinned."""
+    return (trace.get("mode") or "lines") == "lines" and trace.get("type", "scatter") == "scatter"
+
+
+def _thinned(traces: list[dict], series, points: int) -> list[tuple]:
+    """Each line's (x, y) of ``series`` as its :func:`envelope` at ``points``; any other trace's as it is.
+
+    Lines on the same x (the same array, as the response screens give them) are thinned together in one call.
+    """
+    thinned = list(series)
+    grids: dict[int, list[int]] = {}
+    for index, (trace, (x, y)) in enumerate(zip(traces, series)):
+        if x is not None and y is not None and _is_line(trace) and np.ndim(x) == 1 and np.shape(y) == np.shape(x):
+            grids.setdefault(id(x), []).append(index)
+    for indexes in grids.values():
+        x = np.asarray(series[indexes[0]][0])
+        if not np.all(np.diff(x.astype(float)) > 0):
+            continue
+        thinned_x, thinned_ys = envelope(x, np.array([series[i][1] for i in indexes], dtype=float), points)
+        for index, thinned_y in zip(indexes, thinned_ys):
+            thinned[index] = (thinned_x, thinned_y)
+    return thinned
 
 
 def _paths(layout: dict, prefix: str = "") -> set[str]:
@@ -236,7 +252,7 @@ class SharedFigure:
         if self.owner is not owner or key is None or key != self.key or len(series) != len(self.widget.data) or not series:
             return False
         widget, points = self.widget, self._plot_points(self.widget.layout)
-        data = [_thinned({"type": trace.type, "mode": trace.mode}, x, y, points) for trace, (x, y) in zip(widget.data, series)]
+        data = _thinned([{"type": trace.type, "mode": trace.mode} for trace in widget.data], series, points)
         # The page's Autoscale button or a double click gives an axis plotly's autorange (synced back here): fit afresh.
         autoscaled = any(widget.layout[axis].autorange is not False for axis in self._ranges or {})
         ranges = fitted_ranges(self._axes, data, None if self._refit or autoscaled else self._ranges) if self._axes is not None else None
@@ -264,7 +280,7 @@ class SharedFigure:
         same_types = len(widget.data) == len(figure.data) and all(a.type == b.type for a, b in zip(widget.data, figure.data))
         points = self._plot_points(figure.layout)
         specs = [trace.to_plotly_json() for trace in figure.data]
-        data = [_thinned(spec, spec.pop("x", None), spec.pop("y", None), points) for spec in specs]
+        data = _thinned(specs, [(spec.pop("x", None), spec.pop("y", None)) for spec in specs], points)
         self._axes = plan_axes(figure)
         self._ranges, self._refit = fitted_ranges(self._axes, data) if self._axes is not None else None, False
         for axis, axis_range in (self._ranges or {}).items():

@@ -9,6 +9,9 @@ set here, from the data, instead of by plotly's autorange, and they are kept
 while the new curves lie inside them and fill at least :data:`LEAST_FILL` of them. A change
 then shows as a change of the curve, not of the scale; when the curves leave the
 range, or shrink into a small part of it, the axes are fitted again (a full redraw).
+A zoom made in the page stays while the kept ranges hold; after the page's
+Autoscale button (or a double click) the next change fits the axes afresh
+(:meth:`vdm.app.live_figure.SharedFigure.update_data`).
 
 Ranges are in the axis's own units: data units on a linear axis, ``log10`` of
 them on a log axis (plotly's convention for ``range``).
