@@ -378,7 +378,7 @@ def test_every_number_control_has_help_and_the_glossary_explains_every_output(da
     glossary = html_module.unescape(dashboard.glossary.children[0].value)
     for o in OUTPUTS:
         assert o.label in glossary and o.meaning in glossary
-    for term in ("Wk", "a_w", "3σ", "dB re 1 unit/m", "d, t", "1st–4th mode"):
+    for term in ("Wk", "a_w", "3σ", "dB re 1 unit/m", "d, t", "1st–4th mode", "kept axes"):
         assert term in glossary
 
 

@@ -19,6 +19,8 @@ TERMS = [
     ("1st–4th mode (1º … 4º)", "the four vibration modes sorted by natural frequency, as the paper's Table II numbers them"),
     ("f_n, f_d, ζ", "natural frequency, damped frequency [Hz] and damping ratio of a mode (Table II prints ζ in %)"),
     ("f1–f4", "the dashed lines on the frequency response: the four natural frequencies"),
+    ("kept axes", "while you change a value, the time and frequency response keep their axes' scale as long as the curves fit "
+                  "and fill 40 % of it, so a change shows as a change of the curve; the figure's Autoscale button fits them at once"),
     ("in phase / anti-phase", "the same road input under both axles (the paper's FRC) / opposite inputs"),
     ("road at speed", "the rear tyre meets the front tyre's road L/V later (eq. 9), V the speed"),
     ("dB re 1 unit/m", "20 log10 of the amplitude in output units per metre of road amplitude: 0 dB is 1 m/m (or 1 rad/m, 1 N/m)"),
