@@ -148,7 +148,8 @@ def curves_only(widget: go.FigureWidget):
     transition, which costs as much as ``batch_update``; with ``frame.redraw``
     False plotly.js moves the traces only, so the axes must keep their ranges
     (:mod:`vdm.app.steady_axes`). This uses the FigureWidget's private
-    ``_perform_batch_animate`` (plotly 5 to 7); where it is missing, a plain
+    ``_perform_batch_animate`` (in plotly 7.2, the version tested; a plotly
+    without it fails tests/test_live_figure.py); where it is missing, a plain
     ``batch_update`` is used.
     """
     perform = getattr(widget, "_perform_batch_animate", None)
