@@ -264,6 +264,32 @@ def test_speeds_typed_in_a_hurry_end_on_the_last_one_drawn_as_a_new_plot_would_b
     assert page.errors == []
 
 
+def test_a_speed_typed_before_the_live_figure_is_first_drawn_is_drawn(page):
+    """On the first visit of a response screen the live figure's plotly bundle is still loading when a speed typed at
+    once has been computed: that change waits for its figure and is drawn on it (not lost, not put on another)."""
+    from vdm.app.dashboard import Dashboard
+
+    page.locator(".lm-TabBar-tab", has_text="Time response").first.click()
+    box = field(page, "vehicle speed")
+    box.fill("95")
+    box.press("Enter")  # no wait: the kernel answers while the page may not have drawn the figure yet
+    live_figure(page, "Time response")
+    width = page.evaluate("document.querySelector('.vdm-live .js-plotly-plot')._fullLayout.width")
+
+    kernel = Dashboard()  # the same steps in this process: the data and ranges the kernel ends with
+    kernel.live_figure._column.width = width
+    kernel.select("Time response")
+    screen = next(s for s in kernel.screens if s.title == "Time response")
+    screen.speed.text.value = "95"
+    expected = kernel.live_figure.widget.data
+    eventually(page, lambda: np.allclose(page.evaluate(DRAWN_CURVES)["data_y"], np.asarray(expected[0].y, dtype=float), rtol=1e-6)
+               if len(page.evaluate(DRAWN_CURVES)["data_y"]) == len(expected[0].y) else False, "the curves at 95 km/h")
+    drawn = page.evaluate(DRAWN_CURVES)
+    assert drawn["ranges"]["xaxis"] == pytest.approx(list(kernel.live_figure.widget.layout.xaxis.range), rel=1e-6)
+    assert drawn["paths"] == page.evaluate(DRAWN_FRESH)
+    assert page.errors == []
+
+
 def choose(page, description: str, option: str) -> None:
     page.locator(f".widget-dropdown:visible:has(label:text-is('{description}')) select").first.select_option(label=option)
     page.wait_for_timeout(SETTLE_MS)

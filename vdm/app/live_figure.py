@@ -140,20 +140,100 @@ CURVES_ONLY = {"transition": {"duration": 0, "easing": "linear"}, "frame": {"dur
 """``Plotly.animate`` options that draw new trace data at once and redraw nothing else (axes, legend, shapes, annotations)."""
 
 
-@contextmanager
-def curves_only(widget: go.FigureWidget):
-    """Like ``widget.batch_animate(duration=0)``, but the browser redraws the changed traces alone.
+def _data_channel_widget():
+    """A widget whose messages carry a change of the live figure's data (and axis ranges) straight to plotly.js in the page.
 
-    plotly's own ``batch_animate`` asks for a full redraw after the (zero-length)
-    transition, which costs as much as ``batch_update``; with ``frame.redraw``
-    False plotly.js moves the traces only, so the axes must keep their ranges
-    (:mod:`vdm.app.steady_axes`). This uses the FigureWidget's private
-    ``_perform_batch_animate`` (in plotly 7.2, the version tested; a plotly
-    without it fails tests/test_live_figure.py); where it is missing, a plain
+    An anywidget, as :func:`_column_width_widget`; it sits in the live figure's column and finds
+    the figure there. A message is ``{"revision", "traces", "props", "layout", "redraw"}`` with
+    each trace's new arrays as binary float32 buffers, in the order of ``props``. With ``redraw``
+    false it is drawn with ``Plotly.animate`` and :data:`CURVES_ONLY` (the curves alone, the axes
+    as they are); else with ``Plotly.update`` (data and the ``layout`` edits: new axis ranges).
+
+    ``revision`` is the ``layout.datarevision`` of the figure the change is for
+    (:meth:`SharedFigure.show` numbers each figure it draws). A message waits until the page
+    shows that figure (its FigureWidget may still be loading) and is dropped once a later
+    figure is shown, so a change never lands on another screen's traces. The changes drawn
+    are kept in the page and drawn again if the FigureWidget draws its figure afresh from
+    its own copy of the data (which they bypass), as when its view is attached again.
+
+    Why not the FigureWidget's own messages: they cost three messages per change, the
+    FigureWidget model's bookkeeping in the page, and after every draw two messages back
+    to the kernel (its trace and layout "deltas", ~27 kB and 10-20 ms of kernel time).
+    """
+    import anywidget
+
+    class DataChannel(anywidget.AnyWidget):
+        _esm = """
+        const CURVES_ONLY = %s;
+        const float32 = (buffer) => {  // a copy: a buffer inside a websocket frame need not be 4-byte aligned
+          const bytes = buffer instanceof ArrayBuffer ? new Uint8Array(buffer) : new Uint8Array(buffer.buffer, buffer.byteOffset, buffer.byteLength);
+          return new Float32Array(bytes.slice().buffer);
+        };
+        export default { render({ model, el }) {
+          el.style.height = "0px";
+          const waiting = [];  // changes received, not yet drawn: their figure is not shown yet
+          const drawnHere = { revision: undefined, traces: new Map(), layout: {} };  // every change drawn on the figure shown
+          let timer = null;
+          const findPlot = () => (el.closest(".vdm-live") || document).querySelector(".js-plotly-plot");
+          const failed = (error) => { if (error) console.error(error); };  // an animation cut short by the next one rejects with nothing
+          const update = (plot, traces, arrays, layout) => {
+            const names = [...new Set(arrays.flatMap(Object.keys))];  // Plotly.update: one list per property, undefined = unchanged
+            const style = Object.fromEntries(names.map((name) => [name, arrays.map((trace) => trace[name])]));
+            style._doNotReportToPy = true;  // as the FigureWidget's own updates: else its view reports this update to the kernel
+            return window.Plotly.update(plot, style, layout, traces).catch(failed);
+          };
+          const draw = (plot, { content, buffers }) => {
+            let next = 0;
+            const arrays = content.props.map((props) => Object.fromEntries(props.map((prop) => [prop, float32(buffers[next++])])));
+            if (drawnHere.revision !== content.revision) Object.assign(drawnHere, { revision: content.revision, traces: new Map(), layout: {} });
+            content.traces.forEach((index, i) => drawnHere.traces.set(index, Object.assign(drawnHere.traces.get(index) || {}, arrays[i])));
+            Object.assign(drawnHere.layout, content.layout);
+            if (content.redraw) return update(plot, content.traces, arrays, content.layout);
+            return window.Plotly.animate(plot, { data: arrays, traces: content.traces }, CURVES_ONLY).catch(failed);
+          };
+          const flush = () => {
+            timer = null;
+            const plot = findPlot();
+            const shown = plot && plot._fullLayout && plot.layout ? plot.layout.datarevision : undefined;
+            while (waiting.length && shown !== undefined && waiting[0].content.revision <= shown) {
+              const message = waiting.shift();
+              if (message.content.revision === shown) draw(plot, message);  // an older figure's change is dropped
+            }
+            if (waiting.length) timer = setTimeout(flush, 50);
+          };
+          const receive = (content, buffers) => { waiting.push({ content, buffers }); if (timer === null) flush(); };
+          // The FigureWidget draws its figure afresh from its own copy of the data when its view is attached again
+          // (JupyterLab may detach a notebook's cells out of view): that copy lacks the changes drawn here, so draw them again.
+          const redrawn = (event) => {
+            const plot = findPlot();
+            if (event.detail.element !== plot || plot.layout.datarevision !== drawnHere.revision) return;
+            const traces = [...drawnHere.traces.keys()];
+            update(plot, traces, traces.map((index) => drawnHere.traces.get(index)), drawnHere.layout);
+          };
+          model.on("msg:custom", receive);
+          document.addEventListener("plotlywidget-after-render", redrawn);
+          return () => { model.off("msg:custom", receive); document.removeEventListener("plotlywidget-after-render", redrawn); if (timer !== null) clearTimeout(timer); };
+        } };
+        """ % json.dumps(CURVES_ONLY)
+
+    return DataChannel()
+
+
+@contextmanager
+def sent_through(channel, widget: go.FigureWidget, revision: int, redraw: bool):
+    """Like ``widget.batch_update()``, but the edits made inside reach the page as one message of ``channel``.
+
+    Set trace data (and axis ranges) inside as usual. On exit plotly's own bookkeeping
+    takes the edits, so ``widget.data`` and ``widget.layout`` hold what the page shows and a
+    later edit is compared with it; then :func:`_data_channel_widget`'s message asks the
+    page to draw them: the curves alone (``redraw`` False: the axes keep their ranges,
+    :mod:`vdm.app.steady_axes`) or a redraw with the new layout edits. This uses the
+    FigureWidget's private batch edits (plotly 7.2, the version tested; a plotly without
+    them fails tests/test_live_figure.py); where they are missing, a plain
     ``batch_update`` is used.
     """
-    perform = getattr(widget, "_perform_batch_animate", None)
-    if perform is None or widget._in_batch_mode:
+    private = ("_batch_trace_edits", "_batch_layout_edits", "_build_update_params_from_batch", "_perform_plotly_update")
+    if not all(hasattr(widget, name) for name in private) or widget._in_batch_mode:
         with widget.batch_update():
             yield
         return
@@ -162,7 +242,17 @@ def curves_only(widget: go.FigureWidget):
         yield
     finally:
         widget._in_batch_mode = False
-        perform(CURVES_ONLY)
+        traces = sorted(widget._batch_trace_edits)
+        props = [sorted(widget._batch_trace_edits[index]) for index in traces]
+        buffers = [np.ascontiguousarray(widget._batch_trace_edits[index][prop], dtype=np.float32).tobytes()
+                   for index, names in zip(traces, props) for prop in names]
+        layout = json.loads(json.dumps(widget._batch_layout_edits, cls=plotly.utils.PlotlyJSONEncoder))
+        widget._perform_plotly_update(*widget._build_update_params_from_batch())
+        widget._batch_trace_edits.clear()
+        widget._batch_layout_edits.clear()
+        if traces or layout:
+            content = {"revision": revision, "traces": traces, "props": props, "layout": layout, "redraw": bool(redraw or layout)}
+            channel.send(content, buffers)
 
 
 class SharedFigure:
@@ -184,7 +274,8 @@ class SharedFigure:
         # plotly's default 700 px and the next at the column's width.
         self._column = _column_width_widget()
         self._column.observe(lambda change: self._fit(change["new"]), names="width")
-        self.box = w.VBox([self._column], layout=w.Layout(display="none"))
+        self._channel = _data_channel_widget()  # carries update_data's changes to the page
+        self.box = w.VBox([self._column, self._channel], layout=w.Layout(display="none"))
         self.box.add_class("vdm-live")
         self.owner = None
         self.key = None
@@ -193,6 +284,7 @@ class SharedFigure:
         self._axes = None  # the shown figure's AxesPlan, if its axes keep their ranges (steady_axes)
         self._ranges: dict[str, list[float]] | None = None  # the ranges its axes were given
         self._refit = False
+        self._revision = 0  # the number of the figure last drawn by show(): its layout.datarevision
 
     @property
     def widget(self) -> go.FigureWidget:
@@ -200,7 +292,7 @@ class SharedFigure:
         if self._widget is None:
             self._widget = go.FigureWidget()
             self._widget._config = FIGURE_CONFIG  # plotly's FigureWidget takes its plotly.js config from this synced trait
-            self.box.children = (self._column, self._widget)
+            self.box.children = (self._column, self._channel, self._widget)
         return self._widget
 
     def _fit(self, width: int) -> None:
@@ -245,9 +337,10 @@ class SharedFigure:
         (everything but the data), send only the new data of each trace
         (its :func:`envelope` at the plot's width; y alone when x is unchanged).
 
+        The change goes to the page as one message of the data channel (:func:`sent_through`).
         If the axes keep their ranges (:func:`~vdm.app.steady_axes.fitted_ranges`),
-        the browser redraws the curves alone (:func:`curves_only`); else the data
-        and the new ranges are sent together and the figure is redrawn.
+        the browser redraws the curves alone; else the data and the new ranges are
+        sent together and the figure is redrawn.
         Returns False (nothing sent) when a full :meth:`show` is needed.
         """
         if self.owner is not owner or key is None or key != self.key or len(series) != len(self.widget.data) or not series:
@@ -258,7 +351,7 @@ class SharedFigure:
         autoscaled = any(widget.layout[axis].autorange is not False for axis in self._ranges or {})
         ranges = fitted_ranges(self._axes, data, None if self._refit or autoscaled else self._ranges) if self._axes is not None else None
         kept = ranges is not None and ranges == self._ranges and not autoscaled
-        with (curves_only(widget) if kept else widget.batch_update()):
+        with sent_through(self._channel, widget, self._revision, redraw=not kept):
             for trace, values in zip(widget.data, data):
                 self._send(trace, *values)
             if not kept:
@@ -278,6 +371,8 @@ class SharedFigure:
         column = self._column
         figure.layout.width = column.width if column.width >= 200 else None  # its column's width, as the browser reports it
         figure.layout.meta = {"screen": getattr(owner, "title", "")}  # which screen drew it (not drawn; read by the page's tests)
+        self._revision += 1
+        figure.layout.datarevision = self._revision  # not drawn; names this figure for the data channel's messages
         same_types = len(widget.data) == len(figure.data) and all(a.type == b.type for a, b in zip(widget.data, figure.data))
         points = self._plot_points(figure.layout)
         specs = [trace.to_plotly_json() for trace in figure.data]
