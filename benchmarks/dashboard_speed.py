@@ -5,8 +5,9 @@ plotly figure and one slider updating a one-trace FigureWidget) from ONE Voila
 server with the project's configuration, in the same run, and prints:
 
 1. time from opening the URL to the first screen's figures drawn and controls live;
-2. time from a value change (typed, Enter) to its figure redrawn (``plotly_afterplot`` after
-   a full redraw, ``plotly_transitioned`` after the curves alone are redrawn on kept axes),
+2. time from a value change (typed, Enter) to its figure redrawn (the change's last
+   ``plotly_afterplot`` after a full redraw or ``plotly_transitioned`` after the curves alone
+   are redrawn on kept axes, with no other in the next QUIET_MS),
    on the Time response and Frequency response screens, median and 95th percentile;
 3. bytes transferred to open the page and visit all six screens (HTTP bodies as
    encoded on the wire plus websocket frames received).
@@ -37,16 +38,18 @@ from servers import launch_chromium, voila  # noqa: E402
 DASHBOARD_TABS = ["Vehicle", "Track", "Time response", "Frequency response", "Animation", "Modes"]
 
 WATCH_REDRAWS = """() => {
-  window.__afterplot = 0;
+  window.__redraws = window.__redraws || [];
   for (const gd of document.querySelectorAll('.js-plotly-plot')) {
     if (!gd.__vdm_watched && gd.on) {
-      const drawn = (kind) => () => { window.__afterplot = performance.now(); window.__drawn = kind; };
+      const drawn = (kind) => () => window.__redraws.push([performance.now(), kind]);
       gd.on('plotly_afterplot', drawn('full'));  // a full redraw (Plotly.react, update, restyle) ends with it
       gd.on('plotly_transitioned', drawn('curves'));  // a redraw of the curves alone (Plotly.animate, steady axes) ends with it
       gd.__vdm_watched = true;
     }
   }
 }"""
+QUIET_MS = 300
+"""A change is drawn when its last redraw has happened: the last redraw event followed by QUIET_MS without another."""
 
 
 def percentile(values, fraction):
@@ -67,7 +70,7 @@ DASHBOARD_READY = "() => document.querySelector('.js-plotly-plot .main-svg') !==
 
 
 def redraw_times(page, input_locator, values, kinds=None):
-    """Seconds from typing a value (and Enter) to the figure's next redraw (plotly_afterplot or plotly_transitioned).
+    """Seconds from typing a value (and Enter) to the figure's last redraw for it (plotly_afterplot or plotly_transitioned).
 
     ``kinds``, if given, gets each redraw's kind: "full", or "curves" (the curves alone, on kept axes).
     """
@@ -78,10 +81,16 @@ def redraw_times(page, input_locator, values, kinds=None):
         start = page.evaluate("performance.now()")
         input_locator.fill(str(value))
         input_locator.press("Enter")
-        page.wait_for_function("(start) => window.__afterplot > start", arg=start, timeout=30_000, polling="raf")
-        times.append((page.evaluate("window.__afterplot") - start) / 1000)
+        page.wait_for_function("(start) => window.__redraws.some(([t]) => t > start)", arg=start, timeout=30_000, polling="raf")
+        while True:  # to the change's last redraw (a change drawn in two steps is timed to its end)
+            seen = page.evaluate("(start) => window.__redraws.filter(([t]) => t > start).length", start)
+            page.wait_for_timeout(QUIET_MS)
+            if page.evaluate("(start) => window.__redraws.filter(([t]) => t > start).length", start) == seen:
+                break
+        redraws = page.evaluate("(start) => window.__redraws.filter(([t]) => t > start)", start)
+        times.append((redraws[-1][0] - start) / 1000)
         if kinds is not None:
-            kinds.append(page.evaluate("window.__drawn"))
+            kinds.append("full" if any(kind == "full" for _, kind in redraws) else "curves")
         page.wait_for_timeout(150)
     return times
 

@@ -89,7 +89,7 @@ async function timed(plot, change, event = 'plotly_afterplot') {
   await new Promise((resolve) => { plot.once(event, resolve); change(); });
   return performance.now() - start;
 }
-// the dashboard's way while the axes keep their ranges (vdm.app.steady_axes): the FigureWidget's Plotly.animate
+// the dashboard's way while the axes keep their ranges (vdm.app.steady_axes): its data channel's Plotly.animate
 // with vdm.app.live_figure.CURVES_ONLY, which ends with plotly_transitioned, not plotly_afterplot
 const CURVES_ONLY = {transition: {duration: 0, easing: 'linear'}, frame: {duration: 0, redraw: false}};
 async function figureTimes(title, variant, changes) {
