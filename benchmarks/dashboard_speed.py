@@ -50,6 +50,8 @@ WATCH_REDRAWS = """() => {
 }"""
 QUIET_MS = 300
 """A change is drawn when its last redraw has happened: the last redraw event followed by QUIET_MS without another."""
+REDRAWS_SINCE = "(start) => window.__redraws.filter(([t]) => t > start)"
+"""The page's redraws [time ms, kind] since ``start`` (performance.now())."""
 
 
 def percentile(values, fraction):
@@ -81,13 +83,11 @@ def redraw_times(page, input_locator, values, kinds=None):
         start = page.evaluate("performance.now()")
         input_locator.fill(str(value))
         input_locator.press("Enter")
-        page.wait_for_function("(start) => window.__redraws.some(([t]) => t > start)", arg=start, timeout=30_000, polling="raf")
-        while True:  # to the change's last redraw (a change drawn in two steps is timed to its end)
-            seen = page.evaluate("(start) => window.__redraws.filter(([t]) => t > start).length", start)
+        page.wait_for_function(f"(start) => ({REDRAWS_SINCE})(start).length > 0", arg=start, timeout=30_000, polling="raf")
+        redraws = []
+        while len(redraws) < len(current := page.evaluate(REDRAWS_SINCE, start)):  # to the change's last redraw
+            redraws = current
             page.wait_for_timeout(QUIET_MS)
-            if page.evaluate("(start) => window.__redraws.filter(([t]) => t > start).length", start) == seen:
-                break
-        redraws = page.evaluate("(start) => window.__redraws.filter(([t]) => t > start)", start)
         times.append((redraws[-1][0] - start) / 1000)
         if kinds is not None:
             kinds.append("full" if any(kind == "full" for _, kind in redraws) else "curves")

@@ -234,8 +234,6 @@ def test_speeds_typed_in_a_hurry_end_on_the_last_one_drawn_as_a_new_plot_would_b
     """Speeds typed one after another without waiting (some keep the axes, some refit them: curves-alone and full
     redraws interleaved in the page): the figure ends on the last speed's curves, on the kernel's axes, drawn as a
     new plot of the same data would be."""
-    from vdm.app.dashboard import Dashboard
-
     speeds = [45, 95, 47, 130, 52, 54]
     open_tab(page, "Frequency response")
     choose(page, "excitation", "road at the vehicle speed (rear delayed L/V)")
@@ -244,50 +242,55 @@ def test_speeds_typed_in_a_hurry_end_on_the_last_one_drawn_as_a_new_plot_would_b
     for speed in speeds:
         box.fill(str(speed))
         box.press("Enter")
-    width = page.evaluate("document.querySelector('.vdm-live .js-plotly-plot')._fullLayout.width")
-
-    kernel = Dashboard()  # the same steps in this process: the data and ranges the kernel ends with
-    kernel.live_figure._column.width = width
-    kernel.select("Frequency response")
-    screen = next(s for s in kernel.screens if s.title == "Frequency response")
-    screen.excitation.label = "road at the vehicle speed (rear delayed L/V)"
-    for speed in speeds:
-        screen.speed.text.value = str(speed)
-    expected = np.asarray(kernel.live_figure.widget.data[0].y, dtype=float)
-    eventually(page, lambda: len(page.evaluate(DRAWN_CURVES)["data_y"]) == expected.size
-               and np.allclose(page.evaluate(DRAWN_CURVES)["data_y"], expected, rtol=1e-6), "the curves at the last speed")
+    kernel = kernel_live_figure(page, "Frequency response", speeds, excitation="road at the vehicle speed (rear delayed L/V)")
+    eventually(page, lambda: shows_curve(page, kernel.data[0].y), "the curves at the last speed")
     page.wait_for_timeout(SETTLE_MS)
     drawn = page.evaluate(DRAWN_CURVES)
-    assert drawn["ranges"]["yaxis"] == pytest.approx(list(kernel.live_figure.widget.layout.yaxis.range), rel=1e-6)
+    assert drawn["ranges"]["yaxis"] == pytest.approx(list(kernel.layout.yaxis.range), rel=1e-6)
     assert drawn["hover_y"] == pytest.approx(drawn["data_y"], rel=1e-6)
     assert drawn["paths"] == page.evaluate(DRAWN_FRESH)
     assert page.errors == []
 
 
-def test_a_speed_typed_before_the_live_figure_is_first_drawn_is_drawn(page):
-    """On the first visit of a response screen the live figure's plotly bundle is still loading when a speed typed at
-    once has been computed: that change waits for its figure and is drawn on it (not lost, not put on another)."""
-    from vdm.app.dashboard import Dashboard
-
+def test_a_speed_typed_at_the_first_visit_of_a_response_screen_is_drawn(page):
+    """A speed typed the moment a response screen is first opened (its live figure, and on a first visit plotly's
+    bundle, still on the way) ends drawn on that screen's figure: not lost, not put on another. In this page the
+    messages' order already draws the figure first; the data channel's waiting for its figure is tested alone
+    (tests/test_live_figure.py)."""
     page.locator(".lm-TabBar-tab", has_text="Time response").first.click()
     box = field(page, "vehicle speed")
     box.fill("95")
     box.press("Enter")  # no wait: the kernel answers while the page may not have drawn the figure yet
     live_figure(page, "Time response")
-    width = page.evaluate("document.querySelector('.vdm-live .js-plotly-plot')._fullLayout.width")
-
-    kernel = Dashboard()  # the same steps in this process: the data and ranges the kernel ends with
-    kernel.live_figure._column.width = width
-    kernel.select("Time response")
-    screen = next(s for s in kernel.screens if s.title == "Time response")
-    screen.speed.text.value = "95"
-    expected = kernel.live_figure.widget.data
-    eventually(page, lambda: np.allclose(page.evaluate(DRAWN_CURVES)["data_y"], np.asarray(expected[0].y, dtype=float), rtol=1e-6)
-               if len(page.evaluate(DRAWN_CURVES)["data_y"]) == len(expected[0].y) else False, "the curves at 95 km/h")
+    kernel = kernel_live_figure(page, "Time response", [95])
+    eventually(page, lambda: shows_curve(page, kernel.data[0].y), "the curves at 95 km/h")
     drawn = page.evaluate(DRAWN_CURVES)
-    assert drawn["ranges"]["xaxis"] == pytest.approx(list(kernel.live_figure.widget.layout.xaxis.range), rel=1e-6)
+    assert drawn["ranges"]["xaxis"] == pytest.approx(list(kernel.layout.xaxis.range), rel=1e-6)
     assert drawn["paths"] == page.evaluate(DRAWN_FRESH)
     assert page.errors == []
+
+
+def kernel_live_figure(page, title: str, speeds, excitation: str | None = None):
+    """The live FigureWidget a kernel ends with after the page's steps (``title`` opened, ``excitation`` chosen, ``speeds`` typed),
+    at the width the page's live figure has: the same steps in this process."""
+    from vdm.app.dashboard import Dashboard
+
+    kernel = Dashboard()
+    kernel.live_figure._column.width = page.evaluate("document.querySelector('.vdm-live .js-plotly-plot')._fullLayout.width")
+    kernel.select(title)
+    screen = next(s for s in kernel.screens if s.title == title)
+    if excitation is not None:
+        screen.excitation.label = excitation
+    for speed in speeds:
+        screen.speed.text.value = str(speed)
+    return kernel.live_figure.widget
+
+
+def shows_curve(page, expected_y) -> bool:
+    """Whether the page's live figure draws ``expected_y`` as its first curve (float32 precision)."""
+    drawn = page.evaluate(DRAWN_CURVES)["data_y"]
+    expected = np.asarray(expected_y, dtype=float)
+    return len(drawn) == expected.size and np.allclose(drawn, expected, rtol=1e-6)
 
 
 def choose(page, description: str, option: str) -> None:
