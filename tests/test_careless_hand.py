@@ -91,13 +91,14 @@ def test_a_scroll_over_a_field_just_typed_in_changes_nothing(page):
 
 def test_a_decimal_comma_is_read_as_a_decimal_point(page):
     type_in(page, "l_d CG to axle", "1,5")
-    assert field(page, "l_d CG to axle").input_value() == "1.5"
+    eventually(page, lambda: field(page, "l_d CG to axle").input_value() == "1.5", "the field shows 1.5")
     eventually(page, lambda: saved_design(page)["front"]["cg_distance"] == 1.5, "the saved design holds l_d = 1.5 m")
 
 
 def test_an_implausible_value_is_taken_with_a_warning_and_the_slider_range_stays(page):
     type_in(page, "m_v body (sprung) mass", "1e12")
-    assert "outside the usual range for a road vehicle: 200–5000 kg" in message_beside(page, "m_v body (sprung) mass")
+    eventually(page, lambda: "outside the usual range for a road vehicle: 200–5000 kg" in message_beside(page, "m_v body (sprung) mass"),
+               "the warning beside the mass")
     eventually(page, lambda: saved_design(page)["mass"] == 1e12, "the saved design holds the mass typed")
     handle = page.locator(".vdm-number:has(span:text-is('m_v body (sprung) mass')) .noUi-handle").first
     assert float(handle.get_attribute("aria-valuemax")) == 5000.0
@@ -106,10 +107,11 @@ def test_an_implausible_value_is_taken_with_a_warning_and_the_slider_range_stays
 def test_text_or_an_empty_field_reverts_and_says_why(page):
     label = "m_v body (sprung) mass"
     type_in(page, label, "heavy")
-    assert "'heavy' is not a number" in message_beside(page, label) and "the value in use is still 1500 kg" in message_beside(page, label)
+    eventually(page, lambda: "'heavy' is not a number" in message_beside(page, label), "the message beside the mass")
+    assert "the value in use is still 1500 kg" in message_beside(page, label)
     assert field(page, label).input_value() == "1500"
     type_in(page, label, "")
-    assert "the field is empty" in message_beside(page, label)
+    eventually(page, lambda: "the field is empty" in message_beside(page, label), "the message beside the emptied mass")
     assert field(page, label).input_value() == "1500" and saved_design(page)["mass"] == 1500.0
 
 

@@ -64,6 +64,7 @@ def test_a_student_compares_controllers_on_a_pothole_with_a_bump_stop_and_lift_o
     assert "skyhook" in page.inner_text("body")
 
     type_in(page, "c_sky skyhook", "-5")
+    wait_for_text(page, "c_sky must be a finite number >= 0")  # the kernel may be slow to answer under load
     assert "c_sky must be a finite number >= 0" in message_beside(page, "c_sky skyhook")
     assert field(page, "c_sky skyhook").input_value() == "500"
     page.wait_for_timeout(SETTLE_MS)
