@@ -93,6 +93,19 @@ def test_vehicle_control_changes_model_table_and_schematic(dashboard):
     assert not np.allclose(values(body["y"]), values(before["data"][0]["y"]))
 
 
+def test_a_vehicle_change_shows_table_ii_and_the_fields_message_before_the_schematic(dashboard):
+    """The page draws the kernel's messages in order and the schematic takes it 0.3-1 s, so the numbers come first."""
+    vehicle_screen = screen(dashboard, "Vehicle")
+    control = vehicle_screen.controls[("body", "mass")]
+    sent = []
+    vehicle_screen.table.observe(lambda change: sent.append("Table II"), names="value")
+    control.error.observe(lambda change: sent.append("message"), names="value")
+    vehicle_screen.figure.observe(lambda change: sent.append("schematic"), names="outputs")
+    control.text.value = "1e12"  # taken, with a warning beside the field
+    assert "outside the usual range" in control.error.value and dashboard.session.vehicle.mass == 1e12
+    assert sent == ["message", "Table II", "schematic"]
+
+
 def test_invalid_value_shows_the_message_and_keeps_the_figures(dashboard):
     vehicle_screen = screen(dashboard, "Vehicle")
     good_vehicle, good_figure, good_table = dashboard.session.vehicle, vehicle_screen.figure.outputs, vehicle_screen.table.value

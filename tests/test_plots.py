@@ -90,3 +90,30 @@ def test_road_figures():
     np.testing.assert_allclose(figure.data[2].y, road.psd(road.wavenumber), rtol=1e-6)
     profile = plots.profile(road)
     np.testing.assert_allclose(profile.data[0].y, 1000 * road(profile.data[0].x))
+
+
+def test_every_figure_gets_the_registered_template_as_a_copy_of_its_own():
+    import plotly.graph_objects as go
+    import plotly.io as pio
+
+    from vdm.plots.theme import TEMPLATE, apply_theme
+
+    figure = apply_theme(go.Figure())
+    assert figure.layout.template.to_plotly_json() == pio.templates[TEMPLATE].to_plotly_json()
+    figure.layout.template.layout.font.size = 99  # the figure's copy, not the registered template
+    assert pio.templates[TEMPLATE].layout.font.size != 99
+    assert figure.layout.font.size == 13  # the theme's own settings over the template's
+
+
+def test_the_schematic_names_every_variable_of_the_papers_figure_1_at_the_vehicles_geometry():
+    vehicle = vdm.presets.paper()
+    figure = plots.schematic(vehicle)
+    texts = [annotation.text for annotation in figure.layout.annotations]
+    for side in ("d", "t"):
+        for name in ("k_s", "c_s", "k_", "m_", "y_r", "y_s", "y_p"):
+            assert f"{name}{side}" in texts
+    assert "y_v" in texts and "θ ↺" in texts and "CG  m_v, J_v" in texts
+    assert f"l_d = {vehicle.front.cg_distance:.2f} m" in texts and f"l_t = {vehicle.rear.cg_distance:.2f} m" in texts
+    assert sum(annotation.showarrow for annotation in figure.layout.annotations) == 7  # y_v, and y_r, y_s, y_p per axle
+    lines = [shape for shape in figure.layout.shapes if shape.type == "line"]
+    assert sorted(round(shape.x1, 6) for shape in lines) == sorted([round(vehicle.front.cg_distance, 6), round(-vehicle.rear.cg_distance, 6), 0.0])

@@ -238,7 +238,6 @@ class VehicleScreen(Screen):
         preset = presets.get(self.preset_key)
         self._show_preset(vehicle, preset)
         self.changes.value = changes_html(vehicle, preset, PRESET_LABELS[self.preset_key])
-        show_figure(self.figure, schematic(vehicle, baseline=self.session.baseline, height=380))
         statics = self.session.statics()
         pinned = self.session.baseline
         pinned_table = table_ii(pinned, self.session.modes(pinned), static_deflection(pinned)) if pinned is not None else None
@@ -246,6 +245,9 @@ class VehicleScreen(Screen):
         self.export.reset()
         payload = base64.b64encode(vehicle.to_json().encode()).decode()
         self.download.value = f'<a download="vdm-vehicle.json" href="data:application/json;base64,{payload}" style="margin:0 8px">⤓ Save design (JSON)</a>'
+        # The schematic last: the page draws the messages in order and a new plotly figure of 27 annotations takes it
+        # 0.3-1 s, so Table II and the saved design are shown first.
+        show_figure(self.figure, schematic(vehicle, baseline=self.session.baseline, height=380))
 
 
 def changes_html(vehicle: Vehicle, preset: Vehicle, preset_label: str) -> str:

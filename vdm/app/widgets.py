@@ -233,14 +233,14 @@ class NumberControl:
         def apply():
             self.apply(self.si_value())
 
+        # Said before applying: the page shows the messages in order, and the figures redrawn come after this one.
+        self.error.value = self._warning(self._value)
         apply()
         if failed:
             refused = self._value
             self._value = previous
             self._show(previous)
             self.show_error(f"{failed[0]} (typed {format_number(refused)} {self.unit_text}; the value in use is still {format_number(previous)} {self.unit_text})")
-        else:
-            self.error.value = self._warning(self._value)
 
 
 def on_upload(upload: w.FileUpload, parse: Callable[[str, bytes], object], accept: Callable[[object, str], None], report: Callable[[str], None]) -> None:

@@ -164,12 +164,15 @@ def schematic(vehicle: Vehicle, *, baseline: Vehicle | None = None, height: int 
     statics = static_deflection(vehicle)
     top = max(statics.front_loaded_height, statics.rear_loaded_height) + BODY_HEIGHT
     cg_x, cg_z = p.cg
+    # Collected as dicts and set once: figure.add_annotation re-validates every annotation already there
+    # (27 of them here: 0.4 s a drawing, most of a vehicle change's time in the kernel).
+    annotations, shapes = [], []
 
     def label(x, z, text, font=None):
-        figure.add_annotation(x=x, y=z, text=text, showarrow=False, font=font or dict(size=12))
+        annotations.append(dict(x=x, y=z, text=text, showarrow=False, font=font or dict(size=12)))
 
     def arrow(x, z, dx, dz, text):
-        figure.add_annotation(x=x + dx, y=z + dz, ax=x, ay=z, xref="x", yref="y", axref="x", ayref="y", text="", showarrow=True, arrowhead=2, arrowwidth=1.5, arrowcolor="#d62728")
+        annotations.append(dict(x=x + dx, y=z + dz, ax=x, ay=z, xref="x", yref="y", axref="x", ayref="y", text="", showarrow=True, arrowhead=2, arrowwidth=1.5, arrowcolor="#d62728"))
         label(x + dx, z + dz + 0.07, text, font=dict(size=12, color="#d62728"))
 
     label(cg_x + 0.45, cg_z, "CG  m_v, J_v")
@@ -188,9 +191,10 @@ def schematic(vehicle: Vehicle, *, baseline: Vehicle | None = None, height: int 
         arrow(x - 0.22, -0.17, 0, 0.15, f"y_p{side}")
     # distances l_d and l_t under the car
     for x_end, text in ((l_d, f"l_d = {l_d:.2f} m"), (-l_t, f"l_t = {l_t:.2f} m")):
-        figure.add_shape(type="line", x0=0, x1=x_end, y0=-0.25, y1=-0.25, line=dict(color="#555", width=1))
+        shapes.append(dict(type="line", x0=0, x1=x_end, y0=-0.25, y1=-0.25, line=dict(color="#555", width=1)))
         label(x_end / 2, -0.32, text)
-    figure.add_shape(type="line", x0=0, x1=0, y0=-0.3, y1=cg_z, line=dict(color="#999", width=1, dash="dot"))
+    shapes.append(dict(type="line", x0=0, x1=0, y0=-0.3, y1=cg_z, line=dict(color="#999", width=1, dash="dot")))
     label(l_d + BODY_OVERHANG, top + 0.3, "front →", font=dict(size=12, color="#555"))
+    figure.update_layout(annotations=annotations, shapes=shapes)
     _equal_axes(figure, (left, right), (-0.45, top + 0.45))
     return apply_theme(figure, height=height)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import plotly.graph_objects as go
+import plotly.io as pio
 
 from ..outputs import OUTPUTS, output
 
@@ -38,10 +39,29 @@ def output_label(name: str) -> str:
 BASELINE_OPACITY = 0.35
 
 
+TEMPLATE = "plotly_white"
+"""The plotly template every figure is drawn with."""
+
+
+def _set_template(figure: go.Figure) -> None:
+    """``figure.layout.template = TEMPLATE``, without plotly validating the registered template again.
+
+    Validating it costs ~45 ms a figure (more than drawing the car's schematic); the registered
+    template is valid, and plotly's own ``Figure()`` assigns its default template the same way
+    (``BaseFigure._initialize_layout_template``). The figure gets its own copy.
+    """
+    layout = figure.layout
+    layout._validate = False
+    try:
+        layout.template = pio.templates[TEMPLATE]
+    finally:
+        layout._validate = True
+
+
 def apply_theme(figure: go.Figure, *, height: int | None = None, title: str | None = None) -> go.Figure:
     """Apply the vdm look to ``figure`` in place and return it."""
+    _set_template(figure)
     figure.update_layout(
-        template="plotly_white",
         font=dict(family="Helvetica, Arial, sans-serif", size=13),
         margin=dict(l=60, r=20, t=90 if title else 20, b=50),  # a title above the legend row, never on it
         legend=dict(orientation="h", yanchor="bottom", y=1.02, xanchor="left", x=0),
