@@ -10,7 +10,9 @@ server with the project's configuration, in the same run, and prints:
    are redrawn on kept axes, with no other in the next QUIET_MS),
    on the Time response and Frequency response screens, median and 95th percentile;
 3. bytes transferred to open the page and visit all six screens (HTTP bodies as
-   encoded on the wire plus websocket frames received).
+   encoded on the wire plus websocket frames received);
+4. on the Vehicle screen, time from a body mass typed (Enter) to Table II showing the
+   new design, and to the new schematic drawn (its first draw: a new plain plotly figure).
 
 Each as a number and a ratio to the control. Targets: load <= 1.5x control, bytes < 20 MB
 (issue "The dashboard"); redraw median <= 1.5x control and p95 < 150 ms (issue 11, "The
@@ -95,6 +97,28 @@ def redraw_times(page, input_locator, values, kinds=None):
     return times
 
 
+TABLE_CHANGED = "(before) => { const t = document.querySelector('.vdm-table-ii'); return t && t.innerText !== before ? performance.now() : false; }"
+NEW_SCHEMATIC = """() => { const plots = [...document.querySelectorAll('.js-plotly-plot')].filter((gd) => gd.offsetParent !== null && !gd.__vdm_old);
+  return plots.some((gd) => gd._fullLayout && gd.querySelector('.main-svg')) ? performance.now() : false; }"""
+
+
+def vehicle_change_times(page, masses):
+    """Seconds from a body mass typed (and Enter) to Table II changed, and to a new schematic drawn, for each of ``masses``."""
+    field = page.locator(".vdm-number:has(span:text-is('m_v body (sprung) mass')) .widget-text input").first
+    table, schematic = [], []
+    page.wait_for_timeout(2000)
+    for mass in masses:
+        page.evaluate("() => document.querySelectorAll('.js-plotly-plot').forEach((gd) => { gd.__vdm_old = true; })")
+        before = page.evaluate("() => document.querySelector('.vdm-table-ii').innerText")
+        start = page.evaluate("performance.now()")
+        field.fill(str(mass))
+        field.press("Enter")
+        table.append((page.wait_for_function(TABLE_CHANGED, arg=before, timeout=30_000, polling="raf").json_value() - start) / 1000)
+        schematic.append((page.wait_for_function(NEW_SCHEMATIC, timeout=30_000, polling="raf").json_value() - start) / 1000)
+        page.wait_for_timeout(1000)
+    return table, schematic
+
+
 def open_tab(page, title):
     page.locator(".lm-TabBar-tab", has_text=title).first.click()
     page.wait_for_selector(".js-plotly-plot:visible .main-svg", timeout=120_000)
@@ -159,6 +183,8 @@ def main(argv=None) -> int:
         page.locator("select:visible").first.select_option(label="road at the vehicle speed (rear delayed L/V)")
         page.wait_for_timeout(1500)
         frequency_redraw = redraw_times(page, page.locator(".widget-text:visible input").first, [41 + 3 * k for k in range(args.changes)], kinds["frequency response"])
+        open_tab(page, "Vehicle")
+        results["vehicle"] = vehicle_change_times(page, [1500 + 7 * (k + 1) for k in range(args.changes)])
         page.close()
         results["redraw"] = {"control": control_redraw, "time response": time_redraw, "frequency response": frequency_redraw}
 
@@ -193,6 +219,11 @@ def main(argv=None) -> int:
         print(f"3. bytes, {name:<9}: {total / 1e6:6.2f} MB (HTTP {totals['http'] / 1e6:.2f} MB + websocket {totals['websocket'] / 1e6:.2f} MB; largest frames "
               + ", ".join(f"{size / 1e6:.2f}" for size in totals["largest frames"]) + " MB)"
               + ("  (target < 20 MB, opening the page and visiting all six screens)" if name == "dashboard" else ""))
+    table, schematic = results["vehicle"]
+    print(f"4. Vehicle screen, a body mass typed ({args.changes} changes): Table II shown median {1000 * statistics.median(table):.0f} ms "
+          f"(p95 {1000 * percentile(table, 0.95):.0f}), the new schematic drawn median {1000 * statistics.median(schematic):.0f} ms "
+          f"(p95 {1000 * percentile(schematic, 0.95):.0f}); {statistics.median(table) / statistics.median(control):.2f}x and "
+          f"{statistics.median(schematic) / statistics.median(control):.2f}x the control's redraw")
     return 0
 
 

@@ -13,7 +13,11 @@ same figure stripped of one part at a time (its legend, its marks of the natural
 frequencies, its second subplot, all but one trace), so the cost of each part is seen;
 and the whole figure with its curves alone redrawn (``Plotly.animate`` without a redraw,
 to ``plotly_transitioned``), as the dashboard does while the axes keep their ranges
-(``vdm.app.steady_axes``; the layout carries the ranges the dashboard gave its axes).
+(``vdm.app.steady_axes``; the layout carries the ranges the dashboard gave its axes);
+and a change that needs new axis ranges (each change's axes fitted afresh) drawn the
+dashboard's way before (one ``Plotly.update`` of data and ranges, plotly's default
+``ticklabeloverflow``) and now (``Plotly.relayout`` of the ranges, then the curves alone,
+``ticklabeloverflow: "allow"``), to ``plotly_transitioned`` for the latter.
 
 Run: ``.venv/bin/python benchmarks/plotly_draw.py [--rounds 4 --changes 12]`` (about 1 minute).
 """
@@ -31,6 +35,8 @@ from pathlib import Path
 import plotly
 import plotly.utils
 from playwright.sync_api import sync_playwright
+
+from vdm.app.steady_axes import fitted_ranges
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
@@ -52,12 +58,13 @@ def dashboard_figures() -> dict:
         screen = next(s for s in dashboard.screens if s.title == title)
         if title == "Frequency response":
             screen.excitation.label = "road at the vehicle speed (rear delayed L/V)"  # the curves change with the speed
-        frames = []
+        frames, ranges = [], []
         for speed in SPEEDS_KMH:
             screen.speed.text.value = str(speed)
             frames.append([{"x": [float(v) for v in trace.x], "y": [float(v) for v in trace.y]} for trace in dashboard.live_figure.widget.data])
+            ranges.append(fitted_ranges(dashboard.live_figure._axes, [(trace["x"], trace["y"]) for trace in frames[-1]]))  # fitted afresh
         widget = dashboard.live_figure.widget
-        figures[title] = {"data": [trace.to_plotly_json() for trace in widget.data], "layout": widget.layout.to_plotly_json(), "frames": frames}
+        figures[title] = {"data": [trace.to_plotly_json() for trace in widget.data], "layout": widget.layout.to_plotly_json(), "frames": frames, "ranges": ranges}
     return figures
 
 
@@ -69,6 +76,8 @@ const firstSubplot = (t) => (t.yaxis || 'y') === 'y';
 const VARIANTS = {
   'whole figure': (f) => f,
   'whole figure, curves alone redrawn (Plotly.animate, no redraw)': (f) => { f.curvesOnly = true; return f; },
+  'new axis ranges each change: Plotly.update (before)': (f) => { f.newRanges = 'update'; for (const a of AXES(f)) delete f.layout[a].ticklabeloverflow; return f; },
+  'new axis ranges each change: relayout, then curves alone (now)': (f) => { f.newRanges = 'relayout'; return f; },
   'without its legend': (f) => { f.layout.showlegend = false; return f; },
   'without the natural-frequency marks': (f) => { f.layout.shapes = []; f.layout.annotations = (f.layout.annotations || []).filter(a => !/^f\\d/.test(a.text)); return f; },
   'first subplot only': (f) => { f.keep = f.data.map((t, i) => firstSubplot(t) ? i : -1).filter(i => i >= 0);
@@ -81,6 +90,8 @@ const VARIANTS = {
   'one trace': (f) => { f.keep = [0]; f.layout.shapes = []; f.layout.annotations = []; f.layout.showlegend = false;
     delete f.layout.xaxis2; delete f.layout.yaxis2; f.layout.yaxis.domain = [0, 1]; return f; },
 };
+const AXES = (f) => Object.keys(f.layout).filter((key) => /^[xy]axis[0-9]*$/.test(key));
+const rangesOf = (ranges) => Object.fromEntries(Object.entries(ranges).map(([axis, range]) => [axis + '.range', range]));
 const typed = (values) => Float32Array.from(values);  // the FigureWidget's float32 buffers
 const settle = () => new Promise((resolve) => setTimeout(resolve, 30));
 async function timed(plot, change, event = 'plotly_afterplot') {
@@ -105,7 +116,12 @@ async function figureTimes(title, variant, changes) {
     const style = {y: frame.map((t) => typed(t.y))};
     if (sendX) style.x = frame.map((t) => typed(t.x));
     const traces = frame.map((_, j) => j);
-    if (figure.curvesOnly) {
+    if (figure.newRanges) {  // every change with the axes fitted afresh, as vdm.app.live_figure's data channel draws it
+      const data = traces.map((j) => Object.fromEntries(Object.keys(style).map((key) => [key, style[key][j]])));
+      const ranges = rangesOf(source.ranges[k % source.frames.length]);
+      if (figure.newRanges === 'update') times.push(await timed(plot, () => Plotly.update(plot, style, ranges, traces)));
+      else times.push(await timed(plot, () => Plotly.relayout(plot, ranges).then(() => Plotly.animate(plot, {data, traces}, CURVES_ONLY)), 'plotly_transitioned'));
+    } else if (figure.curvesOnly) {
       const data = traces.map((j) => Object.fromEntries(Object.keys(style).map((key) => [key, style[key][j]])));
       times.push(await timed(plot, () => Plotly.animate(plot, {data, traces}, CURVES_ONLY), 'plotly_transitioned'));
     } else times.push(await timed(plot, () => Plotly.update(plot, style, {}, traces)));

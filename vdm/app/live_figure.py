@@ -176,11 +176,13 @@ def _data_channel_widget():
           let timer = null;
           const findPlot = () => (el.closest(".vdm-live") || document).querySelector(".js-plotly-plot");
           const failed = (error) => { if (error) console.error(error); };  // an animation cut short by the next one rejects with nothing
+          const explicitRanges = (layout) => Object.keys(layout).length > 0
+            && Object.entries(layout).every(([key, value]) => /^[xy]axis[0-9]*[.]range$/.test(key) && Array.isArray(value));
           const update = (plot, traces, arrays, layout) => {
             const names = [...new Set(arrays.flatMap(Object.keys))];  // Plotly.update: one list per property, undefined = unchanged
             const style = Object.fromEntries(names.map((name) => [name, arrays.map((trace) => trace[name])]));
             style._doNotReportToPy = true;  // as the FigureWidget's own updates: else its view reports this update to the kernel
-            return window.Plotly.update(plot, style, layout, traces).catch(failed);
+            return window.Plotly.update(plot, style, layout, traces);
           };
           const draw = (plot, { content, buffers }) => {
             let next = 0;
@@ -188,16 +190,35 @@ def _data_channel_widget():
             if (drawnHere.revision !== content.revision) Object.assign(drawnHere, { revision: content.revision, traces: new Map(), layout: {} });
             content.traces.forEach((index, i) => drawnHere.traces.set(index, Object.assign(drawnHere.traces.get(index) || {}, arrays[i])));
             Object.assign(drawnHere.layout, content.layout);
+            if (content.redraw && content.traces.length && explicitRanges(content.layout)) {
+              // New axis ranges alone: the axes redrawn (relayout), then the curves alone: a third less work than
+              // Plotly.update's whole redraw, the same picture (benchmarks/plotly_draw.py). Not for autorange: it
+              // would be computed from the old curves.
+              const ranges = Object.assign({ _doNotReportToPy: true }, content.layout);  // as the FigureWidget's own relayouts
+              return window.Plotly.relayout(plot, ranges).then(() => window.Plotly.animate(plot, { data: arrays, traces: content.traces }, CURVES_ONLY));
+            }
             if (content.redraw) return update(plot, content.traces, arrays, content.layout);
-            return window.Plotly.animate(plot, { data: arrays, traces: content.traces }, CURVES_ONLY).catch(failed);
+            return window.Plotly.animate(plot, { data: arrays, traces: content.traces }, CURVES_ONLY);
+          };
+          // One change drawn at a time, in order (a relayout may finish after the next message has arrived), and only
+          // on its own figure (the FigureWidget may have drawn another since it was queued). A draw that never ends
+          // (plotly's promises do end) would hold the rest back for at most a second.
+          let drawing = Promise.resolve();
+          const shownRevision = (plot) => (plot && plot._fullLayout && plot.layout ? plot.layout.datarevision : undefined);
+          const atMost = (promise, ms) => Promise.race([promise, new Promise((resolve) => setTimeout(resolve, ms))]);
+          const queued = (message) => {
+            drawing = drawing.then(() => {
+              const plot = findPlot();
+              if (shownRevision(plot) === message.content.revision) return atMost(draw(plot, message), 1000);
+            }).catch(failed);
           };
           const flush = () => {
             timer = null;
             const plot = findPlot();
-            const shown = plot && plot._fullLayout && plot.layout ? plot.layout.datarevision : undefined;
+            const shown = shownRevision(plot);
             while (waiting.length && shown !== undefined && waiting[0].content.revision <= shown) {
               const message = waiting.shift();
-              if (message.content.revision === shown) draw(plot, message);  // an older figure's change is dropped
+              if (message.content.revision === shown) queued(message);  // an older figure's change is dropped
             }
             if (waiting.length) timer = setTimeout(flush, 50);
           };
@@ -208,7 +229,7 @@ def _data_channel_widget():
             const plot = findPlot();
             if (event.detail.element !== plot || plot.layout.datarevision !== drawnHere.revision) return;
             const traces = [...drawnHere.traces.keys()];
-            update(plot, traces, traces.map((index) => drawnHere.traces.get(index)), drawnHere.layout);
+            drawing = drawing.then(() => update(plot, traces, traces.map((index) => drawnHere.traces.get(index)), drawnHere.layout)).catch(failed);
           };
           model.on("msg:custom", receive);
           document.addEventListener("plotlywidget-after-render", redrawn);
@@ -380,7 +401,9 @@ class SharedFigure:
         self._axes = plan_axes(figure)
         self._ranges, self._refit = fitted_ranges(self._axes, data) if self._axes is not None else None, False
         for axis, axis_range in (self._ranges or {}).items():
-            figure.layout[axis].update(range=axis_range, autorange=False)
+            # ticklabeloverflow "allow": plotly.js then skips measuring every tick label against the figure's edges at
+            # each redraw of the axes (40 % of redrawing them); none of these figures' labels reaches an edge.
+            figure.layout[axis].update(range=axis_range, autorange=False, ticklabeloverflow="allow")
         layout = figure.layout.to_plotly_json()
         specs = [json.dumps(spec, cls=plotly.utils.PlotlyJSONEncoder, sort_keys=True) for spec in specs]  # comparable, arrays included
         with widget.batch_update():
