@@ -9,7 +9,8 @@ Baseline, in the same process and run: the same with the two costs this screen u
 pay, put back by patching: the figure template validated again for every figure
 (``update_layout(template="plotly_white")``) and the schematic's 27 annotations and 3
 lines added one by one (``add_annotation``, which validates every annotation already
-there). Prints each median and the ratio baseline / now.
+there; the schematic is built the current way first, so the baseline carries that cost
+too and its ratio is, if anything, low). Prints each median and the ratio baseline / now.
 
 What the browser does with the change (Table II shown, then the schematic drawn) is
 timed by ``benchmarks/dashboard_speed.py``.
@@ -23,11 +24,12 @@ import argparse
 import statistics
 import sys
 import time
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
 from unittest import mock
 
 import plotly.graph_objects as go
 
+import vdm.app.vehicle_screen as vehicle_screen
 from vdm import presets
 from vdm.app.dashboard import Dashboard
 from vdm.plots import car, theme
@@ -53,8 +55,6 @@ def _annotations_one_by_one(schematic):
 @contextmanager
 def old_costs():
     """The template validated per figure and the schematic's annotations added one by one, as before."""
-    import vdm.app.vehicle_screen as vehicle_screen
-
     with mock.patch.object(theme, "_set_template", _template_validated), \
             mock.patch.object(vehicle_screen, "schematic", _annotations_one_by_one(car.schematic)):
         yield
@@ -75,8 +75,6 @@ def main(argv=None) -> int:
     parser.add_argument("--rounds", type=int, default=3, help="rounds of both variants in turn")
     args = parser.parse_args(argv)
 
-    import vdm.app.vehicle_screen as vehicle_screen
-
     dashboard = Dashboard()
     dashboard.select("Vehicle")
     screen = next(s for s in dashboard.screens if s.title == "Vehicle")
@@ -96,7 +94,7 @@ def main(argv=None) -> int:
     results = {"now": {}, "baseline": {}}
     for _ in range(args.rounds):  # both in turn, so a drift of the machine's speed hits them alike
         for name in ("now", "baseline"):
-            with (old_costs() if name == "baseline" else _nothing()):
+            with (old_costs() if name == "baseline" else nullcontext()):
                 for what, action in (("vehicle change (mass typed)", change), ("schematic alone", figure), ("figure theme alone", theme_only)):
                     results[name].setdefault(what, []).append(median_ms(action, args.changes))
     if "outside" in mass.error.value or screen.message.value:
@@ -109,11 +107,6 @@ def main(argv=None) -> int:
         print(f"{what:<30} {now:7.1f} ms {before:7.1f} ms  {before / now:5.1f}")
     print("\nbaseline: the figure template validated per figure and the schematic's annotations added one by one (as before)")
     return 0
-
-
-@contextmanager
-def _nothing():
-    yield
 
 
 if __name__ == "__main__":

@@ -46,16 +46,16 @@ TEMPLATE = "plotly_white"
 def _set_template(figure: go.Figure) -> None:
     """``figure.layout.template = TEMPLATE``, without plotly validating the registered template again.
 
-    Validating it costs ~45 ms a figure (more than drawing the car's schematic); the registered
-    template is valid, and plotly's own ``Figure()`` assigns its default template the same way
-    (``BaseFigure._initialize_layout_template``). The figure gets its own copy.
+    Validating it costs ~45 ms a figure (benchmarks/vehicle_change.py: 57 against 13 ms a themed
+    figure); the registered template is valid, and plotly's own ``Figure()`` assigns its default
+    template the same way (``BaseFigure._initialize_layout_template``). The figure gets its own copy.
     """
     layout = figure.layout
-    layout._validate = False
+    validating, layout._validate = layout._validate, False
     try:
         layout.template = pio.templates[TEMPLATE]
     finally:
-        layout._validate = True
+        layout._validate = validating
 
 
 def apply_theme(figure: go.Figure, *, height: int | None = None, title: str | None = None) -> go.Figure:
