@@ -1,12 +1,14 @@
 """``vdm serve`` in a real browser (Debian's Chromium; fails, never skips, without it):
-a link made with "Link to this design" opens that design, and a page whose kernel dies
-says so and offers a reload instead of freezing."""
+a link made with "Link to this design" opens that design, a page whose kernel dies
+says so and offers a reload instead of freezing, and a page too busy to load a widget's
+module within anywidget's 2 s still follows the kernel."""
 
 from __future__ import annotations
 
 import pytest
 
 from servers import voila
+from test_careless_hand import eventually, field, kernel_live_figure, live_figure, shows_curve
 from test_serve import kill_kernel
 
 
@@ -68,4 +70,40 @@ def test_a_page_whose_kernel_is_culled_says_so(server, browser):
         assert response.status == 204
     page.wait_for_selector("#vdm-stopped", timeout=30_000)
     assert "was shut down" in page.inner_text("#vdm-stopped")
+    page.close()
+
+
+LATE_MODULES = """(which) => {
+  // every anywidget module of the chosen size loaded 2.5 s late: the page's main thread held up just as anywidget
+  // starts loading it (it turns the module's text into a blob: URL), as a page busy loading on a crowded server is
+  const original = URL.createObjectURL;
+  URL.createObjectURL = function (blob) {
+    if (blob instanceof Blob && blob.type === "text/javascript" && (blob.size > 1e6) === (which === "plotly")) {
+      const until = performance.now() + 2500;
+      while (performance.now() < until) {}
+    }
+    return original.apply(this, arguments);
+  };
+}"""
+
+
+@pytest.mark.parametrize("late", ["plotly", "vdm"])
+def test_a_page_too_busy_to_load_a_widget_module_within_2_s_still_follows_the_kernel(server, browser, late):
+    """anywidget drops every kernel message to a model whose module took over 2 s to load (the template lengthens
+    that wait). ``plotly``: the live FigureWidget's 5 MB module is late (the figure was left empty); ``vdm``: the
+    data channel's and column width's modules are (a speed change was never drawn)."""
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    errors = []
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    page.add_init_script(f"({LATE_MODULES})({late!r})")
+    page.goto(server, wait_until="commit", timeout=180_000)
+    page.wait_for_selector(".vdm-table-ii", timeout=180_000)
+    page.locator(".lm-TabBar-tab", has_text="Time response").first.click()
+    live_figure(page, "Time response")
+    box = field(page, "vehicle speed")
+    box.fill("50")
+    box.press("Enter")
+    kernel = kernel_live_figure(page, "Time response", [50])
+    eventually(page, lambda: shows_curve(page, kernel.data[0].y), "the curves at 50 km/h")
+    assert errors == []
     page.close()
