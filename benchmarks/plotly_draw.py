@@ -13,7 +13,8 @@ same figure stripped of one part at a time (its legend, its marks of the natural
 frequencies, its second subplot, all but one trace), so the cost of each part is seen;
 and the whole figure with its curves alone redrawn (``Plotly.animate`` without a redraw,
 to ``plotly_transitioned``), as the dashboard does while the axes keep their ranges
-(``vdm.app.steady_axes``; the layout carries the ranges the dashboard gave its axes);
+(``vdm.app.steady_axes``; the layout carries the ranges the dashboard gave its axes),
+the arrays given to ``Plotly.animate`` (before) or put on the traces first (now);
 and a change that needs new axis ranges (each change's axes fitted afresh) drawn the
 dashboard's way before (one ``Plotly.update`` of data and ranges, plotly's default
 ``ticklabeloverflow``) and now (``Plotly.relayout`` of the ranges, then the curves alone,
@@ -75,7 +76,8 @@ const firstSubplot = (t) => (t.yaxis || 'y') === 'y';
 // one part of the figure taken away at a time; each returns the figure and the indexes of the traces it keeps
 const VARIANTS = {
   'whole figure': (f) => f,
-  'whole figure, curves alone redrawn (Plotly.animate, no redraw)': (f) => { f.curvesOnly = true; return f; },
+  'whole figure, curves alone, arrays given to Plotly.animate (before)': (f) => { f.curvesOnly = 'given'; return f; },
+  'whole figure, curves alone, arrays set on the traces first (now)': (f) => { f.curvesOnly = 'set first'; return f; },
   'new axis ranges each change: Plotly.update (before)': (f) => { f.newRanges = 'update'; for (const a of AXES(f)) delete f.layout[a].ticklabeloverflow; return f; },
   'new axis ranges each change: relayout, then curves alone (now)': (f) => { f.newRanges = 'relayout'; return f; },
   'without its legend': (f) => { f.layout.showlegend = false; return f; },
@@ -103,6 +105,11 @@ async function timed(plot, change, event = 'plotly_afterplot') {
 // the dashboard's way while the axes keep their ranges (vdm.app.steady_axes): its data channel's Plotly.animate
 // with vdm.app.live_figure.CURVES_ONLY, which ends with plotly_transitioned, not plotly_afterplot
 const CURVES_ONLY = {transition: {duration: 0, easing: 'linear'}, frame: {duration: 0, redraw: false}};
+// the channel's way since 21 December: the arrays put on the traces, then Plotly.animate with nothing to merge
+const curvesAlone = (plot, data, traces) => {
+  traces.forEach((index, j) => Object.assign(plot.data[index], data[j]));
+  return Plotly.animate(plot, {data: traces.map(() => ({})), traces}, CURVES_ONLY);
+};
 async function figureTimes(title, variant, changes) {
   const source = FIGURES[title], figure = VARIANTS[variant](copy(source));
   const keep = figure.keep || figure.data.map((_, i) => i);
@@ -120,10 +127,11 @@ async function figureTimes(title, variant, changes) {
       const data = traces.map((j) => Object.fromEntries(Object.keys(style).map((key) => [key, style[key][j]])));
       const ranges = rangesOf(source.ranges[k % source.frames.length]);
       if (figure.newRanges === 'update') times.push(await timed(plot, () => Plotly.update(plot, style, ranges, traces)));
-      else times.push(await timed(plot, () => Plotly.relayout(plot, ranges).then(() => Plotly.animate(plot, {data, traces}, CURVES_ONLY)), 'plotly_transitioned'));
+      else times.push(await timed(plot, () => Plotly.relayout(plot, ranges).then(() => curvesAlone(plot, data, traces)), 'plotly_transitioned'));
     } else if (figure.curvesOnly) {
       const data = traces.map((j) => Object.fromEntries(Object.keys(style).map((key) => [key, style[key][j]])));
-      times.push(await timed(plot, () => Plotly.animate(plot, {data, traces}, CURVES_ONLY), 'plotly_transitioned'));
+      const draw = figure.curvesOnly === 'given' ? () => Plotly.animate(plot, {data, traces}, CURVES_ONLY) : () => curvesAlone(plot, data, traces);
+      times.push(await timed(plot, draw, 'plotly_transitioned'));
     } else times.push(await timed(plot, () => Plotly.update(plot, style, {}, traces)));
   }
   return times;

@@ -190,15 +190,23 @@ def _data_channel_widget():
             if (drawnHere.revision !== content.revision) Object.assign(drawnHere, { revision: content.revision, traces: new Map(), layout: {} });
             content.traces.forEach((index, i) => drawnHere.traces.set(index, Object.assign(drawnHere.traces.get(index) || {}, arrays[i])));
             Object.assign(drawnHere.layout, content.layout);
+            // The curves alone: the new arrays put on the plot's traces, then Plotly.animate asked to redraw those traces with
+            // nothing more to merge. Given the arrays, it would walk each typed array index by index (Lib.expandObjectPaths
+            // tests every key against two regular expressions) only to put the same arrays there: 2-3 ms a change, the
+            // same picture (benchmarks/plotly_draw.py).
+            const curvesAlone = () => {
+              content.traces.forEach((index, i) => Object.assign(plot.data[index], arrays[i]));
+              return window.Plotly.animate(plot, { data: content.traces.map(() => ({})), traces: content.traces }, CURVES_ONLY);
+            };
             if (content.redraw && content.traces.length && explicitRanges(content.layout)) {
               // New axis ranges alone: the axes redrawn (relayout), then the curves alone: a third less work than
               // Plotly.update's whole redraw, the same picture (benchmarks/plotly_draw.py). Not for autorange: it
               // would be computed from the old curves.
               const ranges = Object.assign({ _doNotReportToPy: true }, content.layout);  // as the FigureWidget's own relayouts
-              return window.Plotly.relayout(plot, ranges).then(() => window.Plotly.animate(plot, { data: arrays, traces: content.traces }, CURVES_ONLY));
+              return window.Plotly.relayout(plot, ranges).then(curvesAlone);
             }
             if (content.redraw) return update(plot, content.traces, arrays, content.layout);
-            return window.Plotly.animate(plot, { data: arrays, traces: content.traces }, CURVES_ONLY);
+            return curvesAlone();
           };
           // One change drawn at a time, in order (a relayout may finish after the next message has arrived), and only
           // on its own figure (the FigureWidget may have drawn another since it was queued). A draw that never ends
