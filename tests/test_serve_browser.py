@@ -18,8 +18,16 @@ def server(tmp_path_factory):
         yield url
 
 
-def open_dashboard(browser, url):
+def open_dashboard(browser, url, init_script: str | None = None):
+    """A new page on ``url``, once a figure is drawn; its page errors are kept in ``page.errors``.
+
+    ``init_script``: JavaScript run in the page before any of its own.
+    """
     page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    page.errors = []
+    page.on("pageerror", lambda error: page.errors.append(str(error)))
+    if init_script is not None:
+        page.add_init_script(init_script)
     page.goto(url, wait_until="commit", timeout=180_000)
     page.wait_for_selector(".js-plotly-plot", timeout=180_000)
     return page
@@ -92,11 +100,7 @@ def test_a_page_too_busy_to_load_a_widget_module_within_2_s_still_follows_the_ke
     """anywidget drops every kernel message to a model whose module took over 2 s to load (the template lengthens
     that wait). ``plotly``: the live FigureWidget's 5 MB module is late (the figure was left empty); ``vdm``: the
     data channel's and column width's modules are (a speed change was never drawn)."""
-    page = browser.new_page(viewport={"width": 1400, "height": 1000})
-    errors = []
-    page.on("pageerror", lambda error: errors.append(str(error)))
-    page.add_init_script(f"({LATE_MODULES})({late!r})")
-    page.goto(server, wait_until="commit", timeout=180_000)
+    page = open_dashboard(browser, server, init_script=f"({LATE_MODULES})({late!r})")
     page.wait_for_selector(".vdm-table-ii", timeout=180_000)
     page.locator(".lm-TabBar-tab", has_text="Time response").first.click()
     live_figure(page, "Time response")
@@ -105,5 +109,5 @@ def test_a_page_too_busy_to_load_a_widget_module_within_2_s_still_follows_the_ke
     box.press("Enter")
     kernel = kernel_live_figure(page, "Time response", [50])
     eventually(page, lambda: shows_curve(page, kernel.data[0].y), "the curves at 50 km/h")
-    assert errors == []
+    assert page.errors == []
     page.close()
