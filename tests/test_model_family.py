@@ -1,0 +1,207 @@
+"""The family of models from one core (issue 29, part 1): the quarter car, the paper's half car and the full car
+with roll, each against a closed form or an independent derivation, and their bad input refused."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+import vdm
+from vdm import family
+from vdm.family import FullCar, QuarterCar, Seat
+
+PAPER = vdm.presets.paper()
+
+
+def undamped(car):
+    """``car`` with every damper removed."""
+    axle = lambda a: dataclasses.replace(a, damping=0.0)  # noqa: E731
+    return dataclasses.replace(car, front=axle(car.front), rear=axle(car.rear))
+
+
+def generalised_frequencies_hz(stiffness, mass) -> np.ndarray:
+    """Undamped natural frequencies [Hz] of ``K q = omega^2 M q``, sorted."""
+    return np.sort(np.sqrt(np.linalg.eigvals(np.linalg.solve(mass, stiffness)).real)) / (2 * np.pi)
+
+
+def test_the_half_car_assembled_corner_by_corner_is_the_papers_eq_5_to_8():
+    described, built = family.describe(PAPER), vdm.matrices(PAPER)
+    for name in ("mass", "damping", "stiffness", "input_stiffness"):
+        np.testing.assert_array_equal(getattr(described, name), getattr(built, name))
+    modes, table_ii = family.modes(PAPER), vdm.modal_analysis(PAPER)
+    np.testing.assert_allclose(modes.natural_frequency_hz, table_ii.natural_frequency_hz, rtol=1e-12)
+    np.testing.assert_allclose(modes.damping_ratio, table_ii.damping_ratio, rtol=1e-10)
+    assert modes.labels == table_ii.labels
+
+
+def test_the_half_cars_frequency_response_is_the_papers():
+    frequency = np.linspace(0.1, 20, 500)
+    mine = family.frequency_response(PAPER, frequency, "road", speed=20.0)
+    paper = vdm.frequency_response(PAPER, frequency, "road", speed=20.0)
+    for name in ("body", "pitch", "front_wheel", "rear_suspension_deflection", "front_tire_force"):
+        np.testing.assert_allclose(
+            mine.get(name), paper.get(name), rtol=1e-9, atol=1e-12 * np.abs(paper.get(name)).max()
+        )
+    np.testing.assert_allclose(
+        mine.get("body", "acceleration"), paper.get("body", "acceleration"), rtol=1e-9, atol=1e-12
+    )
+
+
+def test_the_quarter_cars_frequencies_are_the_closed_form():
+    """Undamped: m_s m_u w^4 - (k_s m_u + (k_s + k_t) m_s) w^2 + k_s k_t = 0 (the two-mass oscillator)."""
+    m_s, m_u, k_s, k_t = 375.0, 40.0, 15e3, 150e3
+    car = QuarterCar(m_s, m_u, k_s, 0.0, k_t)
+    a, b, c = m_s * m_u, -(k_s * m_u + (k_s + k_t) * m_s), k_s * k_t
+    roots = np.sort([(-b - math.sqrt(b * b - 4 * a * c)) / (2 * a), (-b + math.sqrt(b * b - 4 * a * c)) / (2 * a)])
+    modes = family.modes(car)
+    np.testing.assert_allclose(modes.natural_frequency_hz, np.sqrt(roots) / (2 * math.pi), rtol=1e-12)
+    assert modes.labels == ("bounce", "wheel hop")
+    damped = family.modes(QuarterCar(m_s, m_u, k_s, 1200.0, k_t))
+    assert 0 < damped.damping_ratio[0] < 1 and np.all(damped.damped_frequency_hz < damped.natural_frequency_hz)
+
+
+def test_a_full_car_alike_left_and_right_holds_the_half_car_exactly():
+    """Its in-phase motions are the half car's with per-axle values: the half car's four modes are four of its
+    seven, and its responses to a road alike under both tracks are the half car's, to 1e-9."""
+    full = FullCar.from_vehicle(PAPER, roll_inertia=550.0, front_track=1.52, rear_track=1.48, front_anti_roll=8000.0)
+    half_modes, full_modes = family.modes(PAPER), family.modes(full)
+    for k in range(4):
+        closest = np.argmin(np.abs(full_modes.eigenvalues - half_modes.eigenvalues[k]))
+        assert abs(full_modes.eigenvalues[closest] - half_modes.eigenvalues[k]) <= 1e-9 * abs(half_modes.eigenvalues[k])
+    frequency = np.linspace(0.2, 25, 400)
+    for excitation, speed in (("in_phase", None), ("road", 17.0)):
+        half = family.frequency_response(PAPER, frequency, excitation, speed=speed)
+        whole = family.frequency_response(full, frequency, excitation, speed=speed)
+        for mine, theirs in (
+            ("body", "body"),
+            ("pitch", "pitch"),
+            ("front_left_wheel", "front_wheel"),
+            ("rear_right_wheel", "rear_wheel"),
+            ("front_left_tire_force", "front_tire_force"),
+            ("rear_right_suspension_deflection", "rear_suspension_deflection"),
+        ):
+            reference = half.get(theirs, "acceleration")
+            np.testing.assert_allclose(
+                whole.get(mine, "acceleration"), reference, rtol=1e-9, atol=1e-12 * np.abs(reference).max()
+            )
+
+
+def test_roll_decouples_from_bounce_and_pitch_on_a_laterally_symmetric_car():
+    full = FullCar.from_vehicle(PAPER, 550.0, 1.52, 1.48, front_anti_roll=8000.0, rear_anti_roll=3000.0)
+    frequency = np.linspace(0.2, 25, 300)
+    for excitation in ("in_phase", "anti_phase"):
+        response = family.frequency_response(full, frequency, excitation)
+        assert np.max(np.abs(response.get("roll"))) < 1e-12 * np.max(np.abs(response.get("body")))  # round-off
+        np.testing.assert_allclose(response.get("front_left_wheel"), response.get("front_right_wheel"), rtol=1e-12)
+    rolled = family.frequency_response(full, frequency, "roll")
+    size = np.max(np.abs(rolled.get("roll")))
+    assert np.max(np.abs(rolled.get("body"))) < 1e-12 * size and np.max(np.abs(rolled.get("pitch"))) < 1e-12 * size
+    assert np.max(np.abs(rolled.get("roll"))) > 0.1  # rad per metre of left-against-right input
+
+
+def test_the_full_cars_frequencies_are_an_independent_derivation():
+    """Undamped, laterally symmetric: the in-phase motions are the paper's half car (vdm.matrices, a separate
+    implementation of eq. 5-8) and the anti-phase ones a 3-DOF system in (roll, a_f, a_r) derived by hand
+    (docs, Theory > The family of models): with w_FL = -w_FR = a_f, w_RL = -w_RR = a_r,
+
+        V = k_f (t_f phi / 2 - a_f)^2 + k_r (t_r phi / 2 - a_r)^2 + k_tf a_f^2 + k_tr a_r^2
+            + (k_bf / 2) (phi - 2 a_f / t_f)^2 + (k_br / 2) (phi - 2 a_r / t_r)^2,
+        T = J_x phi'^2 / 2 + m_uf a_f'^2 + m_ur a_r'^2."""
+    car = undamped(PAPER)
+    t_f, t_r, k_bf, k_br, j_x = 1.52, 1.48, 9000.0, 4000.0, 550.0
+    full = FullCar.from_vehicle(car, j_x, t_f, t_r, k_bf, k_br)
+    k_f, k_r = car.front.spring_stiffness, car.rear.spring_stiffness
+    k_tf, k_tr = car.front.tire_stiffness, car.rear.tire_stiffness
+    stiffness = np.array(
+        [
+            [
+                k_f * t_f**2 / 2 + k_r * t_r**2 / 2 + k_bf + k_br,
+                -k_f * t_f - 2 * k_bf / t_f,
+                -k_r * t_r - 2 * k_br / t_r,
+            ],
+            [-k_f * t_f - 2 * k_bf / t_f, 2 * k_f + 2 * k_tf + 4 * k_bf / t_f**2, 0.0],
+            [-k_r * t_r - 2 * k_br / t_r, 0.0, 2 * k_r + 2 * k_tr + 4 * k_br / t_r**2],
+        ]
+    )
+    mass = np.diag([j_x, 2 * car.front.unsprung_mass, 2 * car.rear.unsprung_mass])
+    half = vdm.matrices(car)
+    expected = np.sort(
+        np.concatenate(
+            [generalised_frequencies_hz(half.stiffness, half.mass), generalised_frequencies_hz(stiffness, mass)]
+        )
+    )
+    np.testing.assert_allclose(family.modes(full).natural_frequency_hz, expected, rtol=1e-10)
+
+
+def test_an_anti_roll_bar_stiffens_roll_only():
+    bare = family.modes(FullCar.from_vehicle(PAPER, 550.0, 1.5, 1.5))
+    barred = family.modes(FullCar.from_vehicle(PAPER, 550.0, 1.5, 1.5, front_anti_roll=20_000.0))
+    assert barred.natural_frequency_hz[barred.mode("roll")] > 1.2 * bare.natural_frequency_hz[bare.mode("roll")]
+    for name in ("bounce", "pitch"):
+        assert math.isclose(
+            barred.natural_frequency_hz[barred.mode(name)], bare.natural_frequency_hz[bare.mode(name)], rel_tol=1e-12
+        )
+
+
+def test_a_seat_on_a_heavy_body_rings_at_its_own_frequency():
+    """On a body too heavy to move, the seat is a one-mass oscillator: f = sqrt(k / m) / 2 pi."""
+    seat = Seat(80.0, 60e3, 0.0, 0.3)
+    car = QuarterCar(1e9, 40.0, 15e3, 0.0, 150e3, seat=seat)
+    modes = family.modes(car)
+    assert modes.labels[modes.mode("seat")] == "seat"
+    assert math.isclose(
+        modes.natural_frequency_hz[modes.mode("seat")], math.sqrt(60e3 / 80.0) / (2 * math.pi), rel_tol=1e-6
+    )
+    assert family.describe(car).model == "quarter car with seat"
+    on_the_full_car = family.describe(
+        FullCar.from_vehicle(PAPER, 550.0, 1.5, 1.5, seat=Seat(80.0, 60e3, 800.0, 0.4, 0.35))
+    )
+    assert [c.name for c in on_the_full_car.coordinates][-1] == "seat"
+
+
+@pytest.mark.parametrize(
+    "build, message",
+    [
+        (
+            lambda: FullCar.from_vehicle(
+                dataclasses.replace(PAPER, front=dataclasses.replace(PAPER.front, wheels=1)), 550.0, 1.5, 1.5
+            ),
+            r"FullCar.front.wheels must be 2 .* got 1",
+        ),
+        (
+            lambda: FullCar.from_vehicle(PAPER, 550.0, -1.5, 1.5),
+            r"FullCar.front_track must be a finite number > 0 m, got -1.5",
+        ),
+        (
+            lambda: FullCar.from_vehicle(PAPER, 550.0, 1.5, 1.5, rear_anti_roll=-1.0),
+            r"FullCar.rear_anti_roll must be .*>= 0",
+        ),
+        (
+            lambda: FullCar.from_vehicle(PAPER, 550.0, 1.5, 1.5, seat=Seat(80.0, 60e3, 800.0, 2.5)),
+            r"FullCar.seat.x must lie on the body between the axles, -1.68 to 1.17 m .* got 2.5 m",
+        ),
+        (
+            lambda: FullCar.from_vehicle(PAPER, 550.0, 1.5, 1.5, seat=Seat(80.0, 60e3, 800.0, 0.3, 0.9)),
+            r"FullCar.seat.y must lie on the body within the track, -0.75 to 0.75 m, got 0.9 m",
+        ),
+        (
+            lambda: QuarterCar(375.0, 0.0, 15e3, 1000.0, 150e3),
+            r"QuarterCar.unsprung_mass must be a finite number > 0 kg, got 0.0",
+        ),
+        (lambda: Seat(80.0, 60e3, -5.0, 0.3), r"Seat.damping must be a finite number >= 0 N s/m, got -5.0"),
+        (
+            lambda: family.frequency_response(QuarterCar(375.0, 40.0, 15e3, 1e3, 150e3), [1.0], "roll"),
+            r"excitation 'roll' needs left and right contacts",
+        ),
+        (
+            lambda: family.frequency_response(PAPER, [1.0], "warp"),
+            r"excitation 'warp' needs front and rear, left and right contacts",
+        ),
+    ],
+)
+def test_bad_input_is_refused_naming_the_field(build, message):
+    with pytest.raises((ValueError, TypeError), match=message):
+        build()

@@ -1,0 +1,61 @@
+"""A family of ride models from one core: the quarter car, the paper's half car and the full car with roll.
+
+Each model hands the analyses one :class:`~vdm.family.description.ModelDescription`
+(coordinates, ``M``, ``C``, ``K``, road contacts, outputs); :func:`modes` and
+:func:`frequency_response` take any of them.
+"""
+
+from __future__ import annotations
+
+import functools
+
+from ..parameters import Vehicle
+from .description import Contact, Coordinate, ModelDescription, OutputRow
+from .frequency import FamilyFrequencyResponse, excitation_weights, frequency_response_of
+from .full_car import FullCar
+from .half_car import describe_vehicle
+from .modes import Modes, modes_of
+from .quarter_car import QuarterCar
+from .seat import Seat
+
+__all__ = [
+    "Contact",
+    "Coordinate",
+    "FamilyFrequencyResponse",
+    "FullCar",
+    "ModelDescription",
+    "Modes",
+    "OutputRow",
+    "QuarterCar",
+    "Seat",
+    "describe",
+    "excitation_weights",
+    "frequency_response",
+    "modes",
+]
+
+
+@functools.lru_cache(maxsize=64)
+def _described(model) -> ModelDescription:
+    if isinstance(model, Vehicle):
+        return describe_vehicle(model)
+    return model.description()
+
+
+def describe(model) -> ModelDescription:
+    """The description of ``model``: a :class:`QuarterCar`, a :class:`vdm.Vehicle`, a :class:`FullCar` (kept per design)."""
+    if isinstance(model, ModelDescription):
+        return model
+    if not isinstance(model, (QuarterCar, Vehicle, FullCar)):
+        raise TypeError(f"model must be a vdm QuarterCar, Vehicle or FullCar, got {type(model).__name__}")
+    return _described(model)
+
+
+def modes(model) -> Modes:
+    """The modes of any model (:func:`vdm.family.modes.modes_of`)."""
+    return modes_of(describe(model))
+
+
+def frequency_response(model, frequency_hz, excitation="in_phase", speed=None) -> FamilyFrequencyResponse:
+    """Frequency response of any model (:func:`vdm.family.frequency.frequency_response_of`)."""
+    return frequency_response_of(describe(model), frequency_hz, excitation, speed)
