@@ -205,3 +205,59 @@ def test_a_seat_on_a_heavy_body_rings_at_its_own_frequency():
 def test_bad_input_is_refused_naming_the_field(build, message):
     with pytest.raises((ValueError, TypeError), match=message):
         build()
+
+
+def test_time_responses_of_the_family_are_the_papers_and_the_full_car_rides_as_the_half_car():
+    """A bump ride from rest: the half car's description gives vdm.simulate's ride to round-off, and the full car
+    alike left and right on a single-track road gives the half car's, to 1e-9 of each signal's size."""
+    road = vdm.roads.bump(0.05, 0.5, 5.0)
+    paper = vdm.simulate(PAPER, road, 10.0, 3.0)
+    step = paper.time[1] - paper.time[0]
+    described = family.simulate(PAPER, road, 10.0, 3.0, dt=step)
+    full = family.simulate(
+        FullCar.from_vehicle(PAPER, 550.0, 1.52, 1.48, front_anti_roll=8000.0), road, 10.0, 3.0, dt=step
+    )
+    for mine, theirs in (
+        ("body", "body"),
+        ("pitch", "pitch"),
+        ("front_left_wheel", "front_wheel"),
+        ("rear_right_tire_force", "rear_tire_force"),
+        ("front_right_suspension_deflection", "front_suspension_deflection"),
+    ):
+        size = np.max(np.abs(paper.get(theirs)))
+        assert np.max(np.abs(described.get(theirs) - paper.get(theirs))) <= 1e-9 * size
+        assert np.max(np.abs(full.get(mine) - paper.get(theirs))) <= 1e-9 * size
+    assert np.max(np.abs(full.get("roll"))) <= 1e-12
+    np.testing.assert_allclose(
+        full.get("body", "acceleration"),
+        paper.get("body", "acceleration"),
+        atol=1e-9 * np.abs(paper.get("body", "acceleration")).max(),
+    )
+
+
+def test_a_bump_under_one_track_rolls_the_full_car_and_a_bar_carries_it_to_the_body():
+    """A bump under the left wheels only: the body rolls left side up first (ISO 8855 sign). A front anti-roll bar
+    makes the car stiffer in roll, so the one-sided bump rolls the body more and loads the right front tyre more:
+    the ride cost of a bar (quasi-statically, a left front wheel raised by h rolls the body by the front roll
+    moment over the roll stiffness, and the bar adds to both, more to the front's share)."""
+    flat = vdm.roads.bump(1e-9, 0.5, 5.0)  # a level right path of the same length
+    road = vdm.roads.TwoTrack(vdm.roads.bump(0.05, 0.5, 5.0), flat)
+    free = family.simulate(FullCar.from_vehicle(PAPER, 550.0, 1.5, 1.5), road, 10.0, 2.0)
+    barred = family.simulate(FullCar.from_vehicle(PAPER, 550.0, 1.5, 1.5, front_anti_roll=30_000.0), road, 10.0, 2.0)
+    first = np.argmax(np.abs(free.get("roll")) > 1e-4)
+    assert free.get("roll")[first] > 0
+    assert np.max(np.abs(barred.get("roll"))) > 1.2 * np.max(np.abs(free.get("roll")))
+    right_wheel_force = lambda ride: np.max(np.abs(ride.get("front_right_tire_force")))  # noqa: E731
+    assert right_wheel_force(barred) > 1.2 * right_wheel_force(free)
+
+
+def test_a_two_track_road_needs_two_roads_of_one_length():
+    with pytest.raises(
+        ValueError, match=r"TwoTrack.left and TwoTrack.right must have the same length, got 100 m and 200 m"
+    ):
+        vdm.roads.TwoTrack(vdm.roads.sine(0.01, 5.0, 100.0), vdm.roads.sine(0.01, 5.0, 200.0))
+    with pytest.raises(TypeError, match=r"TwoTrack.right must be a vdm road"):
+        vdm.roads.TwoTrack(vdm.roads.sine(), "flat")
+    two = vdm.roads.TwoTrack(vdm.roads.sine(), vdm.roads.sine())
+    with pytest.raises(ValueError, match=r"no track of a TwoTrack road: give it one road"):
+        family.simulate(PAPER, two, 10.0, 1.0)

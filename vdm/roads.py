@@ -538,3 +538,8 @@ def _first_content_line(text: str) -> int:
         if line.strip() and not line.strip().startswith("#"):
             return number
     return 0
+
+
+from .tracks import TwoTrack  # noqa: E402, F401  (a pair of the roads above; imported last: it needs Road)
+
+__all__.append("TwoTrack")

@@ -17,11 +17,13 @@ from .half_car import describe_vehicle
 from .modes import Modes, modes_of
 from .quarter_car import QuarterCar
 from .seat import Seat
+from .time import FamilyTimeResponse, contact_inputs, simulate_description
 
 __all__ = [
     "Contact",
     "Coordinate",
     "FamilyFrequencyResponse",
+    "FamilyTimeResponse",
     "FullCar",
     "ModelDescription",
     "Modes",
@@ -32,6 +34,8 @@ __all__ = [
     "excitation_weights",
     "frequency_response",
     "modes",
+    "simulate",
+    "contact_inputs",
 ]
 
 
@@ -59,3 +63,8 @@ def modes(model) -> Modes:
 def frequency_response(model, frequency_hz, excitation="in_phase", speed=None) -> FamilyFrequencyResponse:
     """Frequency response of any model (:func:`vdm.family.frequency.frequency_response_of`)."""
     return frequency_response_of(describe(model), frequency_hz, excitation, speed)
+
+
+def simulate(model, road, speed, duration, dt=None) -> FamilyTimeResponse:
+    """Transient ride of any linear model (:func:`vdm.family.time.simulate_description`)."""
+    return simulate_description(describe(model), road, speed, duration, dt)
