@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import vdm
+import vdm.coherence
 from vdm import family
 from vdm.family import FullCar, QuarterCar, Seat
 
@@ -261,3 +262,84 @@ def test_a_two_track_road_needs_two_roads_of_one_length():
     two = vdm.roads.TwoTrack(vdm.roads.sine(), vdm.roads.sine())
     with pytest.raises(ValueError, match=r"no track of a TwoTrack road: give it one road"):
         family.simulate(PAPER, two, 10.0, 1.0)
+
+
+ROAD_C = vdm.roads.iso8608("C")
+
+
+def test_the_half_cars_random_response_through_the_cross_spectral_matrix_is_the_papers():
+    mine, paper = family.random_response(PAPER, ROAD_C, 20.0), vdm.ride.random_response(PAPER, ROAD_C, 20.0)
+    for name, quantity in (("body", "acceleration"), ("pitch", "acceleration"), ("front_tire_force", "displacement")):
+        assert math.isclose(mine.rms(name, quantity), paper.rms(name, quantity), rel_tol=1e-9)
+
+
+def test_left_right_coherence_splits_the_road_between_bounce_and_roll_as_the_closed_form_says():
+    """On a laterally symmetric car the body and pitch see the mean of the two paths, PSD G (1 + rho) / 2, and
+    roll their half-difference, PSD G (1 - rho) / 2, at each frequency: so the independent paths give half the
+    correlated body variance, and any coherence gives the body and roll PSDs of those two weights."""
+    full = FullCar.from_vehicle(PAPER, 550.0, 1.52, 1.52, front_anti_roll=6000.0)
+    correlated = family.random_response(full, ROAD_C, 20.0, "correlated")
+    independent = family.random_response(full, ROAD_C, 20.0, "independent")
+    assert math.isclose(
+        correlated.rms("body", "acceleration"),
+        vdm.ride.random_response(PAPER, ROAD_C, 20.0).rms("body", "acceleration"),
+        rel_tol=1e-9,
+    )
+    assert correlated.rms("roll") ** 2 < 1e-15 * independent.rms("roll") ** 2  # a variance of round-off
+    assert math.isclose(independent.rms("body") ** 2, correlated.rms("body") ** 2 / 2, rel_tol=1e-9)
+    for model in ("isotropic", "parametric"):
+        coherent = family.random_response(full, ROAD_C, 20.0, model)
+        rho = vdm.coherence.coherence(model, coherent.frequency_hz / 20.0, 1.52, ROAD_C)
+        assert 0 < rho.min() < rho.max() <= 1
+        np.testing.assert_allclose(
+            coherent.psd("body", "acceleration"), correlated.psd("body", "acceleration") * (1 + rho) / 2, rtol=1e-9
+        )
+        np.testing.assert_allclose(
+            coherent.psd("roll", "acceleration"),
+            independent.psd("roll", "acceleration") * (1 - rho),
+            rtol=1e-9,
+            atol=1e-15,
+        )
+
+
+def test_the_isotropic_coherence_is_robsons_closed_form_for_iso_8608():
+    """For G ~ n^-2, rho(n) = 2 pi n B K_1(2 pi n B): 1 at n -> 0, and K_1(1) = 0.6019 (tables of the modified Bessel
+    function, e.g. Abramowitz and Stegun, Table 9.8) where 2 pi n B = 1."""
+    n = np.array([1e-6, 1 / (2 * np.pi * 1.5)])
+    rho = vdm.coherence.coherence("isotropic", n, 1.5, ROAD_C)
+    assert math.isclose(rho[0], 1.0, rel_tol=1e-6)
+    assert math.isclose(rho[1], 0.6019, rel_tol=2e-4)
+
+
+@pytest.mark.parametrize("model", ["independent", "isotropic", "parametric"])
+def test_synthesised_two_track_profiles_have_the_models_coherence(model):
+    """Sampled every 5 cm over 2 km, the two paths' estimated rho = Re G_LR / G (Welch, 205 m segments) averaged
+    over octave bands is the model's within 0.1 (the estimate's scatter is about 0.05 there)."""
+    import scipy.signal
+
+    road = vdm.roads.iso8608("C", length=2000.0, harmonics=4000, seed=3)
+    paths = vdm.coherence.two_track(road, 1.5, model)
+    step = 0.05
+    count = int(2000.0 / step)
+    left, right = paths.left.sample(0.0, step, count), paths.right.sample(0.0, step, count)
+    n, cross = scipy.signal.csd(left, right, fs=1 / step, nperseg=4096)
+    _, auto_left = scipy.signal.welch(left, fs=1 / step, nperseg=4096)
+    _, auto_right = scipy.signal.welch(right, fs=1 / step, nperseg=4096)
+    for low in (0.05, 0.1, 0.2, 0.4, 0.8):
+        band = (n >= low) & (n < 2 * low)
+        estimate = np.sum(cross[band].real) / np.sqrt(np.sum(auto_left[band]) * np.sum(auto_right[band]))
+        expected = np.mean(vdm.coherence.coherence(model, n[band], 1.5, road))
+        assert abs(estimate - expected) < 0.1, (low, estimate, expected)
+
+
+def test_a_coherence_needs_the_road_it_was_made_for():
+    with pytest.raises(ValueError, match=r"coherence 'isotropic' needs a power-law PSD .* ISO 8608 road"):
+        vdm.coherence.coherence("isotropic", [0.1], 1.5, vdm.roads.gillespie())
+    with pytest.raises(
+        ValueError, match=r"coherence 'parametric' has parameters for ISO 8608 classes A, B, C, D, E only"
+    ):
+        vdm.coherence.coherence("parametric", [0.1], 1.5, vdm.roads.iso8608("F"))
+    with pytest.raises(
+        ValueError, match=r"coherence must be one of correlated, independent, isotropic, parametric, got 'partial'"
+    ):
+        vdm.coherence.coherence("partial", [0.1], 1.5, ROAD_C)

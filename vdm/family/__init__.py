@@ -16,6 +16,7 @@ from .full_car import FullCar
 from .half_car import describe_vehicle
 from .modes import Modes, modes_of
 from .quarter_car import QuarterCar
+from .random import FamilyRandomResponse, random_response_of
 from .seat import Seat
 from .time import FamilyTimeResponse, contact_inputs, simulate_description
 
@@ -23,6 +24,7 @@ __all__ = [
     "Contact",
     "Coordinate",
     "FamilyFrequencyResponse",
+    "FamilyRandomResponse",
     "FamilyTimeResponse",
     "FullCar",
     "ModelDescription",
@@ -35,6 +37,7 @@ __all__ = [
     "frequency_response",
     "modes",
     "simulate",
+    "random_response",
     "contact_inputs",
 ]
 
@@ -68,3 +71,10 @@ def frequency_response(model, frequency_hz, excitation="in_phase", speed=None) -
 def simulate(model, road, speed, duration, dt=None) -> FamilyTimeResponse:
     """Transient ride of any linear model (:func:`vdm.family.time.simulate_description`)."""
     return simulate_description(describe(model), road, speed, duration, dt)
+
+
+def random_response(model, road, speed, coherence="correlated", band=None, points=3000) -> FamilyRandomResponse:
+    """Random response of any model, left and right paths with ``coherence`` (:mod:`vdm.family.random`)."""
+    from ..ride.random import ISO8608_BAND
+
+    return random_response_of(describe(model), road, speed, coherence, ISO8608_BAND if band is None else band, points)
