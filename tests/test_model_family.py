@@ -343,3 +343,30 @@ def test_a_coherence_needs_the_road_it_was_made_for():
         ValueError, match=r"coherence must be one of correlated, independent, isotropic, parametric, got 'partial'"
     ):
         vdm.coherence.coherence("partial", [0.1], 1.5, ROAD_C)
+
+
+def test_comfort_at_the_floor_is_the_papers_a_w_and_the_seat_value_is_the_cushions_transmissibility():
+    """Without a seat, a_w at the driver's floor point is vdm.ride.weighted_rms (0.578 m/s^2 for the paper's car on
+    its road is Lab 5's figure for ISO C at 72 km/h). With a light seat (it does not load the floor), SEAT =
+    sqrt(int |W_k T|^2 S_floor df / int |W_k|^2 S_floor df) with the one-mass cushion T = (k + i w c) / (k - w^2 m + i w c)
+    (ISO 10326-1's SEAT of a seat on this floor)."""
+    floor = family.comfort(family.random_response(PAPER, ROAD_C, 20.0))
+    assert math.isclose(
+        floor.a_w, vdm.ride.weighted_rms(vdm.ride.random_response(PAPER, ROAD_C, 20.0), PAPER), rel_tol=1e-9
+    )
+    assert floor.seat_value is None and "floor" in floor.where
+    x = PAPER.front.cg_distance - 1.3
+    mass, stiffness, damping = 0.5, 0.5 * (2 * math.pi * 4.0) ** 2, 2 * 0.25 * 0.5 * (2 * math.pi * 4.0)
+    seated = FullCar.from_vehicle(PAPER, 550.0, 1.5, 1.5, seat=Seat(mass, stiffness, damping, x, 0.35))
+    bare = FullCar.from_vehicle(PAPER, 550.0, 1.5, 1.5)
+    result = family.comfort(family.random_response(seated, ROAD_C, 20.0, "isotropic"))
+    plain = family.random_response(bare, ROAD_C, 20.0, "isotropic")
+    f = plain.frequency_hz
+    w = 2 * np.pi * f
+    floor_gains = plain.gains["body"] + x * plain.gains["pitch"] + 0.35 * plain.gains["roll"]
+    s_floor = np.einsum("fc,fcd,fd->f", floor_gains, plain.input_cross_spectra, floor_gains.conj()).real * w**4
+    weight = np.abs(vdm.ride.weighting("Wk", f)) ** 2
+    cushion = np.abs((stiffness + 1j * w * damping) / (stiffness - w**2 * mass + 1j * w * damping)) ** 2
+    expected = math.sqrt(np.trapezoid(weight * cushion * s_floor, f) / np.trapezoid(weight * s_floor, f))
+    assert result.where == "seat pan"
+    assert math.isclose(result.seat_value, expected, rel_tol=1e-3)  # the light seat loads the floor a little

@@ -10,6 +10,7 @@ from __future__ import annotations
 import functools
 
 from ..parameters import Vehicle
+from .comfort import SeatComfort, comfort, floor_row
 from .description import Contact, Coordinate, ModelDescription, OutputRow
 from .frequency import FamilyFrequencyResponse, excitation_weights, frequency_response_of
 from .full_car import FullCar
@@ -32,6 +33,9 @@ __all__ = [
     "OutputRow",
     "QuarterCar",
     "Seat",
+    "SeatComfort",
+    "comfort",
+    "floor_row",
     "describe",
     "excitation_weights",
     "frequency_response",
