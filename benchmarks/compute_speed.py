@@ -13,7 +13,11 @@ Every repeat uses a design never seen before (the damper changes by 0.01 %),
 so no per-design cache carries over from one repeat to the next.
 
 Prints the median time per stage and in all, and the ratio plain / vdm
-(target: at least 10).
+(target: at least 10). Then the same for the full car with roll
+(:class:`vdm.family.FullCar`, the paper's car 1.5 m wide with a front anti-roll
+bar; 7 DOF, 4 road inputs) through :mod:`vdm.family`, against the plain way on the
+same full car's matrices, and the full car's recompute over the half car's
+(target: at most 3).
 
 Run: ``.venv/bin/python benchmarks/compute_speed.py [--repeats 30]``
 """
@@ -31,7 +35,7 @@ import scipy.linalg
 import scipy.signal
 
 import vdm
-from vdm import model, roads
+from vdm import family, model, roads
 from vdm.outputs import output_map
 
 SPEED = 20.0  # m/s
@@ -40,8 +44,8 @@ TRANSIENT_STEP = 1e-3  # s
 FREQUENCIES = np.linspace(0.0, 20.0, 1000)  # Hz
 
 
-def new_design(base: vdm.Vehicle, k: int) -> vdm.Vehicle:
-    """A design no cache has seen: the front damper changed by k x 0.01 %."""
+def new_design(base, k: int):
+    """A design no cache has seen: the front damper changed by k x 0.01 % (a Vehicle or a FullCar)."""
     return dataclasses.replace(base, front=dataclasses.replace(base.front, damping=base.front.damping * (1 + 1e-4 * k)))
 
 
@@ -54,6 +58,62 @@ def vdm_stages(vehicle, road, steady_rate):
             vehicle, road, SPEED, duration=DURATION, sample_rate=steady_rate
         ),
         "transient": lambda: vdm.simulate(vehicle, road, SPEED, DURATION, dt=TRANSIENT_STEP),
+    }
+
+
+def family_stages(car, road, steady_rate):
+    return {
+        "modes": lambda: family.modes(car),
+        "frequency response": lambda: family.frequency_response(car, FREQUENCIES, "in_phase"),
+        "steady state": lambda: family.steady_state_response(
+            car, road, SPEED, duration=DURATION, sample_rate=steady_rate
+        ),
+        "transient": lambda: family.simulate(car, road, SPEED, DURATION, dt=TRANSIENT_STEP),
+    }
+
+
+def plain_full_car_stages(car, road, steady_rate):
+    """The plain way on the full car: its matrices assembled afresh, then scipy as for the half car."""
+    state = {}
+
+    def build():
+        d = car.description()  # not vdm.family.describe's cache
+        n = d.size
+        inverse_mass = np.linalg.inv(d.mass)
+        state["A"] = np.block([[np.zeros((n, n)), np.eye(n)], [-inverse_mass @ d.stiffness, -inverse_mass @ d.damping]])
+        state["B"] = np.vstack([np.zeros_like(d.input_stiffness), inverse_mass @ d.input_stiffness])
+        state["d"] = d
+        state["C"] = np.array([np.concatenate([r.q_row, r.velocity_row]) for r in d.outputs])
+        state["D"] = np.array([r.input_row for r in d.outputs])
+
+    def modes():
+        build()
+        eigenvalues = scipy.linalg.eig(state["A"], right=False)
+        return np.abs(eigenvalues) / (2 * np.pi), -eigenvalues.real / np.abs(eigenvalues)
+
+    def frequency_response():
+        d, u = state["d"], np.ones(len(state["d"].contacts))  # in phase
+        force = d.input_stiffness @ u
+        omega = 2 * np.pi * FREQUENCIES
+        q = np.empty((omega.size, d.size), dtype=complex)
+        for i, w in enumerate(omega):  # one n x n solve per frequency
+            q[i] = np.linalg.solve(d.stiffness - w**2 * d.mass + 1j * w * d.damping, force)
+        return np.hstack([q, 1j * omega[:, None] * q]) @ state["C"].T + state["D"] @ u
+
+    def ride(step):
+        d = state["d"]
+        t = np.arange(int(np.floor(DURATION / step + 1e-9)) + 1) * step
+        lag = max(c.x for c in d.contacts) - np.array([c.x for c in d.contacts])
+        u = np.column_stack([road.from_rest(SPEED * t - behind) for behind in lag])
+        x0 = np.concatenate([np.linalg.solve(d.stiffness, d.input_stiffness @ u[0]), np.zeros(d.size)])
+        system = scipy.signal.StateSpace(state["A"], state["B"], state["C"], state["D"])
+        return scipy.signal.lsim(system, u, t, X0=x0, interp=True)
+
+    return {
+        "modes": modes,
+        "frequency response": frequency_response,
+        "steady state": lambda: ride(1.0 / steady_rate),
+        "transient": lambda: ride(TRANSIENT_STEP),
     }
 
 
@@ -140,6 +200,22 @@ def main(argv=None) -> int:
         total_ours, total_plain = total_ours + a, total_plain + b
         print(f"{name:<20}{a:>10.2f}{b:>12.2f}{b / a:>8.1f}")
     print(f"{'total':<20}{total_ours:>10.2f}{total_plain:>12.2f}{total_plain / total_ours:>8.1f}   (target >= 10)")
+    half_total = total_ours
+
+    full = family.FullCar.from_vehicle(base, 550.0, 1.5, 1.5, front_anti_roll=8000.0)
+    run(family_stages, full, road, steady_rate, 10_000, 3)
+    run(plain_full_car_stages, full, road, steady_rate, 20_000, 3)
+    ours = run(family_stages, full, road, steady_rate, 0, args.repeats)
+    plain = run(plain_full_car_stages, full, road, steady_rate, 0, args.repeats)
+    print("\nthe full car with roll (vdm.family.FullCar: 7 DOF, 4 road inputs), the same stages\n")
+    print(f"{'stage':<20}{'vdm [ms]':>10}{'plain [ms]':>12}{'ratio':>8}")
+    total_ours = total_plain = 0.0
+    for name in ours:
+        a, b = 1000 * statistics.median(ours[name]), 1000 * statistics.median(plain[name])
+        total_ours, total_plain = total_ours + a, total_plain + b
+        print(f"{name:<20}{a:>10.2f}{b:>12.2f}{b / a:>8.1f}")
+    print(f"{'total':<20}{total_ours:>10.2f}{total_plain:>12.2f}{total_plain / total_ours:>8.1f}   (target >= 10)")
+    print(f"full car / half car recompute: {total_ours / half_total:.2f}   (target <= 3)")
     return 0
 
 

@@ -370,3 +370,20 @@ def test_comfort_at_the_floor_is_the_papers_a_w_and_the_seat_value_is_the_cushio
     expected = math.sqrt(np.trapezoid(weight * cushion * s_floor, f) / np.trapezoid(weight * s_floor, f))
     assert result.where == "seat pan"
     assert math.isclose(result.seat_value, expected, rel_tol=1e-3)  # the light seat loads the floor a little
+
+
+def test_the_steady_state_of_the_family_is_the_papers_and_a_two_track_road_rolls_the_full_car():
+    road = vdm.roads.gillespie()
+    paper = vdm.steady_state_response(PAPER, road, 20.0, duration=5.0)
+    rate = 1.0 / (paper.time[1] - paper.time[0])
+    full = FullCar.from_vehicle(PAPER, 550.0, 1.52, 1.48, front_anti_roll=8000.0)
+    for model, names in ((PAPER, ("body", "pitch", "front_wheel")), (full, ("body", "pitch", "front_left_wheel"))):
+        ride = family.steady_state_response(model, road, 20.0, duration=5.0, sample_rate=rate)
+        for mine, theirs in zip(names, ("body", "pitch", "front_wheel"), strict=True):
+            size = np.max(np.abs(paper.get(theirs)))
+            assert np.max(np.abs(ride.get(mine) - paper.get(theirs))) <= 1e-9 * size
+    paths = vdm.coherence.two_track(vdm.roads.iso8608("C"), 1.5, "isotropic")
+    rolled = family.steady_state_response(full, paths, 20.0, duration=5.0)
+    assert np.max(np.abs(rolled.get("roll"))) > 1e-4  # rad: the paths differ, the body rolls
+    with pytest.raises(ValueError, match=r"sample_rate 20 Hz cannot resolve the fastest content"):
+        family.steady_state_response(full, road, 20.0, sample_rate=20.0)

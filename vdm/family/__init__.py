@@ -19,6 +19,7 @@ from .modes import Modes, modes_of
 from .quarter_car import QuarterCar
 from .random import FamilyRandomResponse, random_response_of
 from .seat import Seat
+from .steady import steady_state_of
 from .time import FamilyTimeResponse, contact_inputs, simulate_description
 
 __all__ = [
@@ -41,6 +42,7 @@ __all__ = [
     "frequency_response",
     "modes",
     "simulate",
+    "steady_state_response",
     "random_response",
     "contact_inputs",
 ]
@@ -82,3 +84,8 @@ def random_response(model, road, speed, coherence="correlated", band=None, point
     from ..ride.random import ISO8608_BAND
 
     return random_response_of(describe(model), road, speed, coherence, ISO8608_BAND if band is None else band, points)
+
+
+def steady_state_response(model, road, speed, duration=None, sample_rate=None) -> FamilyTimeResponse:
+    """Periodic ride of any model on a harmonic road (:mod:`vdm.family.steady`)."""
+    return steady_state_of(describe(model), road, speed, duration, sample_rate)

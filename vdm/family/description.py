@@ -68,6 +68,15 @@ class OutputRow:
     input_row: np.ndarray
 
 
+@dataclasses.dataclass(frozen=True)
+class OutputTable:
+    """The outputs as two matrices: ``state_rows`` (outputs, 2n) over ``[q, q']`` and ``input_rows`` (outputs, p)."""
+
+    names: tuple[str, ...]
+    state_rows: np.ndarray
+    input_rows: np.ndarray
+
+
 def _readonly(array) -> np.ndarray:
     array = np.array(array, dtype=float)
     array.setflags(write=False)
@@ -142,6 +151,15 @@ class ModelDescription:
             if row.name == name:
                 return row
         raise ValueError(f"output must be one of {[row.name for row in self.outputs]}, got {name!r}")
+
+    @functools.cached_property
+    def output_table(self) -> OutputTable:
+        """Every output's rows stacked: ``y = state_rows . [q, q'] + input_rows . u`` for all outputs at once."""
+        return OutputTable(
+            tuple(row.name for row in self.outputs),
+            _readonly([np.concatenate([row.q_row, row.velocity_row]) for row in self.outputs]),
+            _readonly([row.input_row for row in self.outputs]),
+        )
 
     @functools.cached_property
     def state(self) -> np.ndarray:

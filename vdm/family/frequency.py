@@ -99,9 +99,18 @@ class FamilyFrequencyResponse:
 def _state_gains(description: ModelDescription, omega: np.ndarray, weights: np.ndarray) -> np.ndarray:
     """``X`` of the state ``[q, q']`` per frequency, shape (len(omega), 2n)."""
     basis = description.modal_basis
-    if basis.condition < MODAL_CONDITION_LIMIT and np.all(omega != 0):
-        modal = np.einsum("jp,fp->fj", basis.modal_input, weights) / (1j * omega[:, None] - basis.eigenvalues[None, :])
-        return modal @ basis.vectors.T
+    if basis.condition >= MODAL_CONDITION_LIMIT:
+        return _solved(description, omega, weights)
+    modal = (weights @ basis.modal_input.T) / (1j * omega[:, None] - basis.eigenvalues[None, :])
+    state = modal @ basis.vectors.T
+    static = omega == 0
+    if static.any():  # the static gain solved directly: its exact zeros (pitch under equal inputs) stay exact
+        state[static] = _solved(description, omega[static], weights[static])
+    return state
+
+
+def _solved(description: ModelDescription, omega: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """The state gains by one solve per frequency (``(i omega I - A) X = B e``)."""
     n2 = description.state.shape[0]
     system = 1j * omega[:, None, None] * np.eye(n2) - description.state
     return np.linalg.solve(system, (weights @ description.state_input.T)[:, :, None])[:, :, 0]
@@ -115,7 +124,6 @@ def frequency_response_of(
     omega = 2 * np.pi * frequency_hz
     weights = excitation_weights(description, excitation, omega, speed)
     state = _state_gains(description, omega, weights)
-    n = description.size
-    q, rate = state[:, :n], state[:, n:]
-    gains = {row.name: q @ row.q_row + rate @ row.velocity_row + weights @ row.input_row for row in description.outputs}
-    return FamilyFrequencyResponse(description, frequency_hz, gains)
+    table = description.output_table
+    values = state @ table.state_rows.T + weights @ table.input_rows.T  # every output at once, (frequencies, outputs)
+    return FamilyFrequencyResponse(description, frequency_hz, dict(zip(table.names, values.T, strict=True)))

@@ -18,10 +18,10 @@ import numpy as np
 
 from ..discrete import discretise_foh, propagate, propagate_modes
 from ..roads import Road
+from ..time_response import _check_rate as check_rate
 from ..tracks import TwoTrack
 from ..validation import check_speed, positive
 from .description import ModelDescription
-from .modes import modes_of
 
 __all__ = ["FamilyTimeResponse", "contact_inputs", "simulate_description"]
 
@@ -32,16 +32,32 @@ def contact_inputs(description: ModelDescription, road, speed: float, time: np.n
     """Road elevation under each contact at ``time`` [s], shape (len(time), p) [m] (module docstring)."""
     x = np.array([c.x for c in description.contacts])
     behind = x.max() - x
+    time = np.asarray(time, dtype=float)
+    even = time.size > 1 and np.allclose(np.diff(time), time[1] - time[0], rtol=1e-12, atol=0)
     columns = []
     for contact, lag in zip(description.contacts, behind, strict=True):
-        if isinstance(road, TwoTrack):
-            path = road.side(contact.y)
-        elif isinstance(road, Road):
-            path = road
+        path = _path(road, contact)
+        if even:  # an even grid: the road's own sampler (vdm.synthesis.uniform_sum for harmonic roads)
+            columns.append(path.sample_from_rest(speed * time[0] - lag, speed * (time[1] - time[0]), time.size))
         else:
-            raise TypeError(f"road must be a vdm road or a vdm.roads.TwoTrack, got {type(road).__name__}")
-        columns.append(path.from_rest(speed * time - lag))
+            columns.append(path.from_rest(speed * time - lag))
     return np.column_stack(columns)
+
+
+def _path(road, contact) -> Road:
+    if isinstance(road, TwoTrack):
+        return road.side(contact.y)
+    if isinstance(road, Road):
+        return road
+    raise TypeError(f"road must be a vdm road or a vdm.roads.TwoTrack, got {type(road).__name__}")
+
+
+def fastest_frequency(description: ModelDescription, road, speed: float) -> float:
+    """Fastest content to resolve [Hz]: the highest natural frequency ``max |lambda| / 2 pi``, or the road's ``V / shortest feature``."""
+    fastest = float(np.max(np.abs(description.modal_basis.eigenvalues))) / (2 * np.pi)
+    if road.shortest_feature:
+        fastest = max(fastest, speed / road.shortest_feature)
+    return fastest
 
 
 @dataclasses.dataclass(frozen=True)
@@ -73,10 +89,12 @@ def simulate_description(description: ModelDescription, road, speed, duration, d
     """The transient ride of ``description`` over ``road`` at ``speed`` [m/s] for ``duration`` [s] (module docstring)."""
     speed = check_speed(speed)
     duration = positive("duration", duration, "s")
-    fastest = float(modes_of(description).natural_frequency_hz.max())
-    if road.shortest_feature:
-        fastest = max(fastest, speed / road.shortest_feature)
-    step = 1.0 / (SAMPLES_PER_PERIOD * fastest) if dt is None else positive("dt", dt, "s")
+    fastest = fastest_frequency(description, road, speed)
+    if dt is None:
+        step = 1.0 / (SAMPLES_PER_PERIOD * fastest)
+    else:
+        step = positive("dt", dt, "s")
+        check_rate(1.0 / step, fastest, "the sample rate 1/dt =")
     time = np.arange(int(math.floor(duration / step + 1e-9)) + 1) * step
     u = contact_inputs(description, road, speed, time)
     n = description.size
