@@ -64,7 +64,7 @@ nb_ipywidgets_js = {}
 # -- API reference (docs/api/vdm_api.py writes each module's page from its __all__) ---------------
 # the modules with a page of their own under api/; a submodule in __all__ that is not listed here
 # (vdm.presets) is documented on its parent's page
-vdm_api_modules = ("vdm", "vdm.ride", "vdm.roads", "vdm.active", "vdm.plots", "vdm.app")
+vdm_api_modules = ("vdm", "vdm.ride", "vdm.roads", "vdm.coherence", "vdm.family", "vdm.active", "vdm.plots", "vdm.app")
 autosummary_generate = False  # (numpydoc loads autosummary) nothing is generated into the source tree
 autodoc_typehints = "none"  # the types are in the numpydoc sections, with their units
 autodoc_member_order = "bysource"

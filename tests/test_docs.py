@@ -20,7 +20,7 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = ROOT / "docs"
 #: The modules whose public names (``__all__``) the API reference must document (the docs issue).
-MODULES = ("vdm", "vdm.ride", "vdm.roads", "vdm.active", "vdm.plots", "vdm.app")
+MODULES = ("vdm", "vdm.ride", "vdm.roads", "vdm.coherence", "vdm.family", "vdm.active", "vdm.plots", "vdm.app")
 TUTORIALS = sorted(p for p in (DOCS / "tutorials").glob("*.md") if p.name != "index.md")
 
 

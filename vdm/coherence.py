@@ -35,6 +35,7 @@ from .validation import positive
 
 __all__ = ["COHERENCE_MODELS", "PARAMETRIC_CLASSES", "coherence", "two_track"]
 
+#: The coherence models of :func:`coherence`, by name (module docstring).
 COHERENCE_MODELS = ("correlated", "independent", "isotropic", "parametric")
 
 #: ``(Omega_p [rad/m], p)`` of the parametric coherence per ISO 8608 class (a = 1, w = 2), as Project Chrono sets them.
