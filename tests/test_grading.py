@@ -9,7 +9,7 @@ student notebooks are the ones the sources generate."""
 from __future__ import annotations
 
 import dataclasses
-import json
+import importlib
 import math
 import os
 import re
@@ -21,7 +21,6 @@ import pytest
 from sandboxed_course import set_up_course, submit_and_grade
 
 import vdm
-from vdm import ride, roads
 from vdm.course import nbgrader_command, release_labs
 from vdm.grading import student_data
 from vdm.labs import DesignTarget
@@ -37,118 +36,18 @@ NOTEBOOKS = {
     "lab5": "05_design_trade_offs.ipynb",
     "lab6": "06_nonlinear_and_active.ipynb",
 }
-FULL_MARKS = {"lab1": 8, "lab2": 8, "lab3": 8, "lab4": 8, "lab5": 10, "lab6": 8}
+FULL_MARKS = {"lab1": 8, "lab2": 8, "lab3": 8, "lab4": 8, "lab5": 10, "lab6": 8}  # the autograded exercises
+WRITTEN_POINTS = dict.fromkeys(NOTEBOOKS, 2)  # each lab's written part, graded by hand (cell "<lab>-written")
+
+
+ANSWERS = {lab: importlib.import_module(f"answers_{lab}") for lab in NOTEBOOKS}  # tests/answers_<lab>.py
+SLIPS = {lab: module.SLIPS for lab, module in ANSWERS.items()}
 
 
 def answers(lab: str, student: str) -> dict[str, float]:
-    """The right answers of ``lab`` for ``student``, derived here: hand formulas where the lab asks for one, vdm otherwise."""
-    data = student_data(student)
-    car = data.vehicle
-    front, rear, wheelbase = car.front, car.rear, car.wheelbase
-    front_sprung = car.mass * rear.cg_distance / wheelbase / 2
-    if lab == "lab1":
-        rear_wheel_load = car.mass * G * front.cg_distance / wheelbase / 2 + rear.unsprung_mass * G
-        return {
-            "q1": 1000 * front_sprung * G / front.spring_stiffness,
-            "q2": 1000 * rear_wheel_load / rear.tire_stiffness,
-            "q3": 2 * (front.spring_stiffness * front.cg_distance - rear.spring_stiffness * rear.cg_distance),
-            "q4": 1000
-            * 80
-            * G
-            * rear.cg_distance
-            / wheelbase
-            / 2
-            * (1 / front.spring_stiffness + 1 / front.tire_stiffness),
-        }
-    modes = vdm.modal_analysis(car)
-    if lab == "lab2":
-        rate = front.spring_stiffness * front.tire_stiffness / (front.spring_stiffness + front.tire_stiffness)
-        return {
-            "q1": modes.node_position[0],
-            "q2": car.mass * front.cg_distance * rear.cg_distance,
-            "q3": math.sqrt(rate / front_sprung) / (2 * math.pi),
-            "q4": math.sqrt((front.spring_stiffness + front.tire_stiffness) / front.unsprung_mass) / (2 * math.pi),
-        }
-    if lab == "lab3":
-        fine = vdm.frequency_response(car, np.linspace(5.0, 15.0, 40_001))
-        return {
-            "q1": 3.6 * 2 * modes.natural_frequency_hz[0] * wheelbase,
-            "q2": fine.peaks("front_wheel")[-1],
-            "q3": front.damping / (2 * math.sqrt(front.spring_stiffness * front_sprung)),
-            "q4": 2 * 0.3 * math.sqrt(front.spring_stiffness * front_sprung),
-        }
-    if lab == "lab4":
-        track = roads.gillespie()
-        bump = vdm.simulate(car, roads.bump(0.05, 0.5, 5.0), data.speed, 4.0)
-        return {
-            "q1": 1000 * math.sqrt(np.sum(track.amplitude[1:] ** 2) / 2),
-            "q2": data.speed / 100,
-            "q3": data.speed / modes.natural_frequency_hz[0],
-            "q4": 1000 * np.max(np.abs(bump.get("body"))),
-        }
-    if lab == "lab5":
-        analysis = ride.random_response(car, roads.iso8608("C"), data.speed)
-        holding = ride.road_holding(analysis, car)
-        return {
-            "q1": ride.weighted_rms(analysis, car),
-            "q2": holding.front.ratio,
-            "q3": holding.front.lift_off_probability,
-        }
-    # lab6: the wheel load by the lever rule, and the pothole, bump-stop and skyhook rides the exercises name
-    wheel_load = car.mass * G * rear.cg_distance / wheelbase / 2 + front.unsprung_mass * G
-    pothole = vdm.simulate(car, roads.pothole(0.06, 0.6, 5.0), data.speed, 2.0)
-    stopped = dataclasses.replace(
-        car, front=dataclasses.replace(front, bump_stop=vdm.Stop(0.020, 10 * front.spring_stiffness))
-    )
-    bump = vdm.simulate(stopped, roads.bump(0.05, 0.5, 5.0), data.speed, 2.0)
-    compression = -bump.get("front_suspension_deflection").min()
-    skyhook = vdm.simulate(car, roads.iso8608("C"), data.speed, 10.0, controller=vdm.active.skyhook(2000))
-    return {
-        "q1": wheel_load,
-        "q2": wheel_load - pothole.get("front_tire_force").max(),
-        "q3": 10 * front.spring_stiffness * (compression - 0.020),
-        "q4": ride.time_measures(skyhook, car).comfort,
-    }
+    """The right answers of ``lab`` for ``student``, derived in ``tests/answers_<lab>.py`` (not from the answer keys)."""
+    return ANSWERS[lab].answers(student)
 
-
-# (question, factor applied to the right answer or a wrong value of its own, words the feedback must hold)
-SLIPS = {
-    "lab1": [
-        ("q1", 1000, "millimetres or metres?"),
-        ("q2", 1.1, "none of the usual slips"),
-        ("q3", -1, "the sign"),
-        ("q4", 2, "per wheel or per axle?"),
-    ],
-    "lab2": [
-        ("q1", -1, "the sign"),
-        ("q2", 1.1, "none of the usual slips"),
-        ("q3", 2 * math.pi, "hertz or radians per second?"),
-        ("q4", 0.5, "per wheel or per axle?"),
-    ],
-    "lab3": [
-        ("q1", 1 / 3.6, "kilometres per hour or metres per second?"),
-        ("q2", 2 * math.pi, "hertz or radians per second?"),
-        ("q3", 2, "the 2 is missing"),
-        ("q4", 1.1, "none of the usual slips"),
-    ],
-    "lab4": [
-        ("q1", math.sqrt(2), "A^2 / 2"),
-        ("q2", 3.6, "the speed in m/s"),
-        ("q3", 1000, "millimetres or metres?"),
-        ("q4", 1.1, "none of the usual slips"),
-    ],
-    "lab5": [
-        ("q1", 1.1, "none of the usual slips"),
-        ("q2", 2, "per wheel or per axle?"),
-        ("q3", 100, "not a percentage"),
-    ],
-    "lab6": [
-        ("q1", 1 / G, "not a mass in kilograms"),
-        ("q2", -1, "the sign"),
-        ("q3", 2, "per wheel or per axle?"),
-        ("q4", 1.1, "none of the usual slips"),
-    ],
-}
 
 TAMPER = """
 import os
@@ -230,7 +129,8 @@ def per_lab(test):
 
 
 def total(graded, lab, student) -> float:
-    return sum(graded["scores"][lab, student].values())
+    """The autograded points of ``student`` (the written part, graded by hand, apart)."""
+    return sum(score for cell, score in graded["scores"][lab, student].items() if cell != f"{lab}-written")
 
 
 @per_lab
@@ -238,6 +138,32 @@ def test_the_solution_gets_full_marks_and_a_blank_notebook_zero(graded_labs, lab
     graded = graded_labs(lab)
     assert total(graded, lab, "solution") == FULL_MARKS[lab]
     assert total(graded, lab, "blank") == 0
+
+
+@per_lab
+def test_the_written_part_waits_for_the_instructor_and_a_blank_one_gets_zero(graded_labs, lab):
+    """nbgrader leaves a written answer to the instructor (no score until graded by hand) and gives an untouched one 0;
+    the rubric stays in the instructor's source: not in the student's notebook nor in the feedback."""
+    from nbgrader.api import Gradebook
+
+    graded = graded_labs(lab)
+    written = f"{lab}-written"
+    with Gradebook(f"sqlite:///{graded['course'] / 'gradebook.db'}") as book:
+
+        def grade_of(student):
+            notebook = book.find_submission_notebook(NOTEBOOKS[lab].removesuffix(".ipynb"), lab, student)
+            return next(g for g in notebook.grades if g.cell.name == written)
+
+        answered, blank = grade_of("solution"), grade_of("blank")
+        assert answered.needs_manual_grade and answered.auto_score is None and answered.manual_score is None
+        assert answered.max_score == WRITTEN_POINTS[lab]
+        assert not blank.needs_manual_grade and blank.auto_score == 0
+    release = (graded["course"] / "release" / lab / NOTEBOOKS[lab]).read_text()
+    source = (COURSE / "source" / lab / NOTEBOOKS[lab]).read_text()
+    assert "Rubric (" in source and "Rubric (" not in release
+    assert f"Written part ({WRITTEN_POINTS[lab]} points" in release  # the question and its points are the student's
+    feedback = (graded["course"] / "feedback" / "blank" / lab / NOTEBOOKS[lab].replace(".ipynb", ".html")).read_text()
+    assert "Rubric (" not in feedback
 
 
 @pytest.mark.xdist_group("grading-lab1")
@@ -302,9 +228,91 @@ def test_a_friends_answers_are_not_yours(graded_labs):
     assert total(graded, "lab1", "borrower") == 0
 
 
+def right_within(lab: str, student: str) -> dict[str, tuple[float, float]]:
+    """``{question: (expected, tolerance)}`` as the lab's answer key grades it for ``student``.
+
+    Read off the key's own call of :func:`vdm.grading.verdict` (the key is loaded with a recording
+    ``verdict``), so the scan below counts a shown number as an answer exactly when the grader would.
+    """
+    import vdm.grading
+    from vdm.autograde import load_keys
+
+    calls, original = [], vdm.grading.verdict
+
+    def recording(answer, expected, unit, tolerance=0.02, slips=(), **options):
+        calls.append((float(expected), float(tolerance)))
+        return original(answer, expected, unit, tolerance, slips, **options)
+
+    vdm.grading.verdict = recording
+    try:
+        keys = load_keys(COURSE / "keys" / f"{lab}.py")  # its ``from vdm.grading import verdict`` binds the recorder
+    finally:
+        vdm.grading.verdict = original
+    targets, data = {}, student_data(student)
+    for question, value in answers(lab, student).items():
+        calls.clear()
+        keys[f"{lab}-{question}-test"](data, value)
+        assert calls, f"{lab} {question}: its key does not grade through vdm.grading.verdict"
+        targets[question] = calls[-1]
+    return targets
+
+
+PLOT_DATA = "application/vnd.plotly.v1+json"
+
+
+def figure_text(figure) -> list[str]:
+    """The words of a plotly figure a reader sees: titles, annotations, trace names and their text labels, not its
+    data arrays (a map of a whole grid of designs holds some number near any answer)."""
+    found = []
+    if isinstance(figure, dict):
+        for key, value in figure.items():
+            if key in ("text", "name", "title") and isinstance(value, str):
+                found.append(value)
+            elif key == "text" and isinstance(value, list) and all(isinstance(v, str) for v in value):
+                found += value
+            elif key not in ("x", "y", "z", "customdata"):
+                found += figure_text(value)
+    elif isinstance(figure, list):
+        for item in figure:
+            found += figure_text(item)
+    return found
+
+
+def shown_text(notebook: nbformat.NotebookNode) -> str:
+    """Every text a student sees in an executed notebook: streams, errors, text/plain, HTML and Markdown outputs, the
+    words of its figures (:func:`figure_text`), and the widgets' text (an HTML or Label widget's value, an Output
+    widget's outputs, from the saved widget state)."""
+
+    def texts(output) -> list[str]:
+        found = [str(output.get("text", "")), str(output.get("evalue", ""))]
+        data = output.get("data", {})
+        if PLOT_DATA in data:
+            return found + figure_text(data[PLOT_DATA])  # its text/plain is a repr, its HTML the figure's JSON
+        return found + [str(value) for kind, value in data.items() if kind.startswith("text/")]
+
+    pieces = [
+        text
+        for cell in notebook.cells
+        if cell.cell_type == "code"
+        for o in cell.get("outputs", [])
+        for text in texts(o)
+    ]
+    state = notebook.metadata.get("widgets", {}).get("application/vnd.jupyter.widget-state+json", {}).get("state", {})
+    for model in state.values():
+        values = model.get("state", {})
+        pieces += [
+            str(values.get(name, ""))
+            for name in ("value", "description", "placeholder")
+            if isinstance(values.get(name), str)
+        ]
+        pieces += [text for o in values.get("outputs", []) for text in texts(o)]
+    return "\n".join(pieces)
+
+
 @per_lab
 def test_the_student_notebook_holds_no_answer(graded_labs, lab):
-    """The released notebook, executed for three students, shows none of their answers."""
+    """The released notebook, executed for three students, shows none of their answers: no number in any output or
+    widget is one the answer key would grade right."""
     graded = graded_labs(lab)
     release = graded["course"] / "release" / lab / NOTEBOOKS[lab]
     text = release.read_text()
@@ -316,24 +324,20 @@ def test_the_student_notebook_holds_no_answer(graded_labs, lab):
         os.environ["VDM_STUDENT_ID"] = student
         try:
             NotebookClient(
-                notebook, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(release.parent)}}
+                notebook,
+                timeout=300,
+                kernel_name="python3",
+                store_widget_state=True,
+                resources={"metadata": {"path": str(release.parent)}},
             ).execute()
         finally:
             del os.environ["VDM_STUDENT_ID"]
-        shown = json.dumps(
-            [
-                output
-                for cell in notebook.cells
-                if cell.cell_type == "code"
-                for output in cell.get("outputs", [])
-                if output.get("output_type") == "stream"
-            ]
-        )
+        shown = shown_text(notebook)
         assert f"student {student!r}" in shown  # ran on this student's data
         numbers = [float(n) for n in re.findall(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?", shown)]
-        for question, value in answers(lab, student).items():
-            near = [x for x in numbers if abs(x - value) <= 1e-3 * abs(value)]
-            assert not near, (student, question, value, near)
+        for question, (expected, tolerance) in right_within(lab, student).items():
+            near = [x for x in numbers if math.isclose(x, expected, rel_tol=tolerance)]
+            assert not near, (student, question, expected, tolerance, near)
 
 
 def test_the_committed_student_notebooks_are_the_generated_ones(tmp_path):
@@ -348,7 +352,7 @@ def test_the_committed_student_notebooks_are_the_generated_ones(tmp_path):
 
 
 def test_each_student_has_their_own_data_and_answers():
-    for lab in ("lab1", "lab3"):
+    for lab in NOTEBOOKS:
         per_student = [answers(lab, student) for student in ("s001", "s002", "s003")]
         for question in per_student[0]:
             assert len({round(a[question], 9) for a in per_student}) == 3, (lab, question)
@@ -356,3 +360,18 @@ def test_each_student_has_their_own_data_and_answers():
     with pytest.raises(ValueError, match="student must be a non-empty id"):
         student_data("  ")
     assert student_data("s001").vehicle != vdm.presets.paper()
+
+
+def test_every_students_car_can_meet_the_lab5_target():
+    """Lab 5 scales both axles' springs by one factor into the 1.0-1.6 Hz window: a car whose ends differ by more
+    than 1.6 in ride frequency could never meet it (s086 was one: 0.99 and 1.59 Hz at the same scale). Every drawn
+    car keeps the ratio within 1.5 (checked over 1000 ids), and s086 and the first 20 ids reach a best design."""
+    from vdm.grading import MAX_RIDE_FREQUENCY_RATIO
+    from vdm.labs import _ride_frequencies
+
+    for k in range(1, 1001):
+        front, rear = _ride_frequencies(student_data(f"s{k:03d}").vehicle)
+        assert max(front, rear) / min(front, rear) <= MAX_RIDE_FREQUENCY_RATIO, k
+    for student in ["s086"] + [f"s{k:03d}" for k in range(1, 21)]:
+        data = student_data(student)
+        assert DesignTarget(data.vehicle, data.speed).best_comfort > 0, student

@@ -141,7 +141,8 @@ def forged(tmp_path_factory):
 
 
 def total(scores, student):
-    return sum(scores[student].values())
+    """The autograded points (the written part, graded by hand, apart)."""
+    return sum(score for cell, score in scores[student].items() if cell != f"{LAB}-written")
 
 
 @pytest.mark.xdist_group("grading-forged")
@@ -189,6 +190,7 @@ def test_the_sandbox_reads_and_writes_nothing_of_the_course_and_its_processes_en
             "lab1-q2-test": 2.0,
             "lab1-q3-test": 0.0,
             "lab1-q4-test": 0.0,
+            "lab1-written": 0.0,  # left as released: nbgrader gives an untouched written answer 0
         }
 
 
@@ -277,3 +279,13 @@ def test_an_answer_nearer_a_slip_than_the_answer_is_that_slip():
     assert verdict(peak * 1.0001, peak, "Hz", 0.0004, slips=slips)[0]
     assert verdict(rear, peak, "Hz", 0.0004, slips=slips)[0]  # 0.003 % from the peak: not told apart
     assert not verdict(damped, peak, "Hz", 0.0004, slips=slips)[0]
+
+
+def test_a_length_the_count_of_wheels_cannot_change_gets_no_per_wheel_hint():
+    """Lab 2's node: a common factor on both axles' rates leaves it where it is, so twice the node is not 'per wheel
+    or per axle?' but none of the usual slips (verdict's per_wheel=False); a stiffness keeps the hint."""
+    node = -1.73
+    assert "per wheel or per axle" in verdict(2 * node, node, "m", 0.005)[1]
+    right, message = verdict(2 * node, node, "m", 0.005, per_wheel=False)
+    assert not right and "none of the usual slips" in message
+    assert "millimetres or metres?" in verdict(1000 * node, node, "m", 0.005, per_wheel=False)[1]

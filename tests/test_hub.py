@@ -168,7 +168,7 @@ def _answered(notebook: dict, values: dict) -> dict:
 
 
 def test_a_lab_released_fetched_submitted_collected_and_autograded_through_the_hub(hub):
-    from test_grading import FULL_MARKS, NOTEBOOKS, answers
+    from test_grading import FULL_MARKS, NOTEBOOKS, WRITTEN_POINTS, answers
 
     teacher = logged_in(hub, hub.teacher)
     student = logged_in(hub, hub.students[2])
@@ -201,7 +201,8 @@ def test_a_lab_released_fetched_submitted_collected_and_autograded_through_the_h
     assert graded["success"], graded.get("log", "")[-3000:]
     submissions = teacher.server_api("GET", "/formgrader/api/submissions/lab1").json()
     mine = next(s for s in submissions if s["student"] == student.name)  # nbgrader's record: the student's own account
-    assert mine["autograded"] and mine["score"] == FULL_MARKS["lab1"] == mine["max_score"]
+    assert mine["autograded"] and mine["score"] == FULL_MARKS["lab1"]  # the written part left blank: 0 of its points
+    assert mine["max_score"] == FULL_MARKS["lab1"] + WRITTEN_POINTS["lab1"]
     other = logged_in(hub, hub.students[0])  # another student's formgrader API is not theirs to call
     assert other.server_api("POST", "/formgrader/api/assignment/lab1/collect").status_code in (
         403,

@@ -635,3 +635,842 @@ def test_lab5_lift_off_is_graded_on_the_load_ratio_it_implies():
         assert "not a percentage" in key(data, 100 * p)[1]
         assert "one-sided" in key(data, 2 * p)[1]
         assert not key(data, scipy.stats.norm.cdf(-1 / (1.05 * ratio)))[0]
+
+
+# ---- Lab 2 (issue 28, Deliver 4) ----
+# Exercise 1 the 2-DOF node by hand, Exercise 3 the spring for a per-student ride frequency, every tolerance stated
+# and checked against its key, the written part's claims.
+
+LAB23_STUDENTS = [f"s{k:03d}" for k in range(200)]
+
+
+def _lab23_answers(lab: int):
+    import answers_lab2
+    import answers_lab3
+
+    return {2: answers_lab2, 3: answers_lab3}[lab]
+
+
+def _massless_and_undamped(car):
+    """``car`` with (nearly) massless wheels and no dampers: vdm's 4-DOF model reduced to the 2-DOF bounce-pitch model."""
+    return dataclasses.replace(
+        car,
+        front=dataclasses.replace(car.front, unsprung_mass=1e-3, damping=0.0),
+        rear=dataclasses.replace(car.rear, unsprung_mass=1e-3, damping=0.0),
+    )
+
+
+def _round_every_step(car, figures: int) -> float:
+    """Exercise 1's closed form worked with every intermediate value rounded to ``figures`` significant figures."""
+
+    def r(x):
+        return float(f"{x:.{figures - 1}e}")
+
+    rates = [
+        r(2 * r(a.spring_stiffness * a.tire_stiffness / (a.spring_stiffness + a.tire_stiffness)))
+        for a in (car.front, car.rear)
+    ]
+    a, b, m, inertia = car.front.cg_distance, car.rear.cg_distance, car.mass, car.pitch_inertia
+    alpha, beta = r((rates[0] + rates[1]) / m), r((rates[0] * a - rates[1] * b) / m)
+    gamma = r((rates[0] * a**2 + rates[1] * b**2) / inertia)
+    lower = r((alpha + gamma) / 2 - r(np.sqrt(r(((alpha - gamma) / 2) ** 2 + r(beta**2 * m / inertia)))))
+    return beta / (alpha - lower) if alpha != lower else np.inf
+
+
+def test_lab2_the_two_dof_node_by_hand_is_vdms_model_with_massless_wheels_and_no_dampers():
+    """Exercise 1's closed form (tests/answers_lab2.py) against vdm's 4-DOF model in the limit it describes; the two
+    nodes multiply to -k^2; rates per wheel instead of per axle leave the node where it is (the key's docstring)."""
+    two_dof_nodes = _lab23_answers(2).two_dof_nodes
+    for car in [PAPER] + [student_data(s).vehicle for s in LAB23_STUDENTS[:12]]:
+        nodes = two_dof_nodes(car)
+        limit = vdm.modal_analysis(_massless_and_undamped(car)).node_position[:2]
+        assert limit == pytest.approx(nodes, rel=1e-5)
+        assert nodes[0] * nodes[1] == pytest.approx(-car.pitch_inertia / car.mass, rel=1e-9)
+        halved = dataclasses.replace(
+            car,
+            front=dataclasses.replace(
+                car.front, spring_stiffness=car.front.spring_stiffness / 2, tire_stiffness=car.front.tire_stiffness / 2
+            ),
+            rear=dataclasses.replace(
+                car.rear, spring_stiffness=car.rear.spring_stiffness / 2, tire_stiffness=car.rear.tire_stiffness / 2
+            ),
+        )
+        assert two_dof_nodes(halved) == pytest.approx(nodes, rel=1e-9)
+
+
+def test_lab2_exercise_1_tolerance_and_its_comparison_with_vdms_node_are_computed():
+    """Exercise 1's text: within 0.5 %, four-figure working gets there for most cars, the node moves up to hundreds of
+    times faster than the springs, vdm's 4-DOF node within 0.1 % for about half the cars, 1 % for four in five, tens of %
+    at most; and the key names the sign, the higher mode, the springs without tyres and vdm's node where told apart."""
+    text = _cell(2, "lab2-11")
+    assert "Graded within 0.5 %" in text and "working to four significant figures gets within it for most cars" in text
+    assert "up to hundreds of times faster than the springs" in text
+    assert "for about half of the students' cars the two agree within 0.1 %, for four in five within 1 %" in text
+    assert "by up to tens of %" in text
+    key = _keys(2)["lab2-q1-test"]
+    two_dof_nodes = _lab23_answers(2).two_dof_nodes
+    gaps, sensitivity, rounded = [], [], []
+    for student in LAB23_STUDENTS:
+        data = student_data(student)
+        car = data.vehicle
+        lower, higher = two_dof_nodes(car)
+        gaps.append(abs(vdm.modal_analysis(car).node_position[0] / lower - 1))
+        rounded.append(abs(_round_every_step(car, 4) / lower - 1))
+        for axle in ("front", "rear"):
+            stiffer = getattr(car, axle)
+            stiffer = dataclasses.replace(stiffer, spring_stiffness=stiffer.spring_stiffness * (1 + 1e-6))
+            sensitivity.append(abs(two_dof_nodes(dataclasses.replace(car, **{axle: stiffer}))[0] / lower - 1) / 1e-6)
+        assert key(data, lower)[0], student
+        assert "the sign" in key(data, -lower)[1]
+        if abs(higher / -lower - 1) > 0.011:  # |x_1| near k puts x_2 = -k^2 / x_1 near -x_1: then "the sign" is named
+            assert "higher body mode" in key(data, higher)[1], student
+        springs = dataclasses.replace(
+            car,
+            front=dataclasses.replace(car.front, tire_stiffness=1e15),
+            rear=dataclasses.replace(car.rear, tire_stiffness=1e15),
+        )
+        springs_only = two_dof_nodes(springs)[0]
+        if abs(springs_only / lower - 1) > 0.011:
+            assert "in series" in key(data, springs_only)[1], student
+        if gaps[-1] > 0.011:
+            assert "4-DOF node" in key(data, vdm.modal_analysis(car).node_position[0])[1], student
+    gaps, rounded = np.array(gaps), np.array(rounded)
+    assert 0.4 < np.mean(gaps < 1e-3) < 0.6 and 0.75 < np.mean(gaps < 1e-2) < 0.85
+    assert 0.65 < np.mean(gaps < 5e-3) < 0.8  # the key's docstring: vdm's 4-DOF node passes for about seven in ten
+    assert 0.1 < gaps.max() < 10
+    assert 100 < max(sensitivity) < 1000
+    assert np.mean(rounded < 0.005) > 0.85
+
+
+def test_lab2_exercise_3_the_spring_gives_the_target_through_vdm_and_the_slips_are_named():
+    """Exercise 3: the spring of tests/answers_lab2.py gives the student's target ride frequency in vdm's quarter car;
+    the target is drawn per student; the key's slips are named; the 2.7 of the text and its 0.5 %."""
+    text = _exercise(2, 3)
+    assert "Graded within 0.5 %" in text and "up to 2.7 times as fast as the frequency" in text
+    assert 'data.pick("lab2 target ride frequency [Hz]", 1.00, 1.30, 0.01)' in _source(2, "lab2-17a")
+    key = _keys(2)["lab2-q3-test"]
+    targets = set()
+    for student in LAB23_STUDENTS[:40]:
+        data = student_data(student)
+        car = data.vehicle
+        target = data.pick("lab2 target ride frequency [Hz]", 1.00, 1.30, 0.01)
+        targets.add(target)
+        spring = _lab23_answers(2).answers(student)["q3"]
+        design = dataclasses.replace(car, front=dataclasses.replace(car.front, spring_stiffness=spring))
+        assert ride.ride_frequency(design, design.front, design.rear) == pytest.approx(target, rel=1e-9)
+        sprung = car.mass * car.rear.cg_distance / car.wheelbase / 2
+        rate = (2 * np.pi * target) ** 2 * sprung
+        assert 2 * car.front.tire_stiffness / (car.front.tire_stiffness - rate) < 2.7  # d ln k_s / d ln f
+        assert "in series with the spring" in key(data, rate)[1]
+        doubled = 2 * rate * car.front.tire_stiffness / (car.front.tire_stiffness - 2 * rate)
+        assert "per wheel or per axle" in key(data, doubled)[1]
+        other = (2 * np.pi * target) ** 2 * car.mass * car.front.cg_distance / car.wheelbase / 2
+        assert (
+            "lever arm of the OTHER axle"
+            in key(data, other * car.front.tire_stiffness / (car.front.tire_stiffness - other))[1]
+        )
+        in_hertz = target**2 * sprung
+        assert (
+            "hertz or radians"
+            in key(data, in_hertz * car.front.tire_stiffness / (car.front.tire_stiffness - in_hertz))[1]
+        )
+    assert len(targets) > 10
+
+
+def test_lab2_exercise_4_the_coupled_wheel_hop_mode_is_the_body_held_within_a_tenth_of_a_percent():
+    """Exercise 4's comparison: vdm's coupled front wheel-hop mode within 0.1 % of sqrt((k_s + k_t) / m_d) / 2 pi, with
+    98.9 % or more of that mode's kinetic energy in the front wheel, for 1000 students' cars; the 0.2 % tolerance is stated."""
+    text = _exercise(2, 4)
+    assert (
+        "Graded within 0.2 %" in text
+        and "agree within 0.1 %" in text
+        and "98.9 % or more of its kinetic energy" in text
+    )
+    for student in (f"s{k:03d}" for k in range(1, 1001)):
+        car = student_data(student).vehicle
+        modes = vdm.modal_analysis(car)
+        hop = modes.mode("front wheel hop")
+        held = np.sqrt((car.front.spring_stiffness + car.front.tire_stiffness) / car.front.unsprung_mass) / (2 * np.pi)
+        assert modes.natural_frequency_hz[hop] == pytest.approx(held, rel=1e-3), student
+        assert modes.energy_fraction[2, hop] >= 0.989, student
+
+
+def test_lab2_written_part_at_di_one_a_front_bump_leaves_the_rear_end_still():
+    """The model answer: with J_v = m_v l_d l_t the rear end of the body does not move (to rounding error) until the rear
+    wheels reach a bump under the front ones; with the car's own J_v it does. The paper's car at DI = 1: 0.884 / 1.059 Hz."""
+    text = _cell(2, "lab2-22b")
+    assert "to rounding error" in text and "0.884 Hz front, 1.059 Hz rear" in text
+    speed, start = 10.0, 1.0
+    for car in (PAPER, student_data("s001").vehicle, student_data("s002").vehicle):
+        for inertia, still in (
+            (car.mass * car.front.cg_distance * car.rear.cg_distance, True),
+            (car.pitch_inertia, False),
+        ):
+            design = dataclasses.replace(car, pitch_inertia=inertia)
+            response = vdm.simulate(design, roads.bump(0.05, 0.5, start), speed, 2.0)
+            before = response.time < (start + car.wheelbase) / speed
+            rear_end = abs(response.get("rear_body")[before]).max()
+            assert (rear_end < 1e-12) == still and abs(response.get("front_body")[before]).max() > 1e-3
+    unit = vdm.modal_analysis(
+        dataclasses.replace(PAPER, pitch_inertia=PAPER.mass * PAPER.front.cg_distance * PAPER.rear.cg_distance)
+    )
+    assert [f"{f:.3f}" for f in unit.natural_frequency_hz[:2]] == ["0.884", "1.059"]
+
+
+@pytest.mark.parametrize("lab", [2, 3])
+def test_lab2_lab3_written_part_is_graded_by_hand_with_a_rubric(lab):
+    """The written part: a locked question cell, then a manually graded answer cell (2 points) whose source holds a model
+    answer and a rubric; the student's notebook shows only nbgrader's stub there."""
+    (path,) = (SOURCES / f"lab{lab}").glob("*.ipynb")
+    cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+    (k,) = [i for i, c in enumerate(cells) if c["metadata"].get("nbgrader", {}).get("grade_id") == f"lab{lab}-written"]
+    answer, question = cells[k], cells[k - 1]
+    assert answer["cell_type"] == "markdown" and answer["metadata"]["nbgrader"] == {
+        "grade": True,
+        "solution": True,
+        "locked": False,
+        "points": 2,
+        "grade_id": f"lab{lab}-written",
+        "schema_version": 3,
+        "task": False,
+    }
+    assert question["cell_type"] == "markdown" and question["metadata"]["nbgrader"]["locked"]
+    assert "".join(question["source"]).startswith("**Written part (2 points, graded by your instructor).**")
+    assert "**Rubric (2 points).** 1 point:" in "".join(answer["source"])
+    student = json.loads((SOURCES.parent.parent / "notebooks" / "labs" / path.name).read_text(encoding="utf-8"))[
+        "cells"
+    ]
+    (stub,) = [c for c in student if c["metadata"].get("nbgrader", {}).get("grade_id") == f"lab{lab}-written"]
+    assert "Rubric" not in "".join(stub["source"]) and "YOUR ANSWER HERE" in "".join(stub["source"])
+    assert "a written part (2 points, graded by your instructor)" in _cell(
+        lab, f"lab{lab}-{'11' if lab == 2 else '09'}"
+    )
+
+
+LAB23_TOLERANCES = {  # (lab, question): the relative tolerance each exercise states
+    (2, "q1"): 0.005,
+    (2, "q2"): 0.005,
+    (2, "q3"): 0.005,
+    (2, "q4"): 0.002,
+    (3, "q1"): 0.002,
+    (3, "q2"): 0.0002,
+    (3, "q3"): 0.01,
+    (3, "q4"): 0.01,
+}
+
+
+@pytest.mark.parametrize("lab", [2, 3])
+def test_lab2_lab3_every_exercise_states_the_tolerance_its_key_applies(lab):
+    """Each exercise says "within X %" (Lab 3's peak "to 0.02 %") and its key passes 0.9 X and fails 1.1 X off the answer
+    of tests/answers_labN.py; every answer differs between s001, s002 and s003."""
+    per_student = {student: _lab23_answers(lab).answers(student) for student in ("s001", "s002", "s003")}
+    keys = _keys(lab)
+    for question in ("q1", "q2", "q3", "q4"):
+        tolerance = LAB23_TOLERANCES[lab, question]
+        number = int(question[1])
+        text = _cell(lab, f"lab{lab}-{'11' if lab == 2 else '09'}") if number == 1 else _exercise(lab, number)
+        stated = f"to {100 * tolerance:g} %" if (lab, question) == (3, "q2") else f"within {100 * tolerance:g} %"
+        assert stated in text, (lab, question)
+        for student, answers in per_student.items():
+            data, right = student_data(student), answers[question]
+            assert keys[f"lab{lab}-{question}-test"](data, right * (1 + 0.9 * tolerance))[0], (question, student)
+            assert not keys[f"lab{lab}-{question}-test"](data, right * (1 + 1.1 * tolerance))[0], (question, student)
+        assert len({round(float(a[question]), 9) for a in per_student.values()}) == 3, question
+
+
+# ---- Lab 3 (issue 28, Deliver 4) ----
+
+
+def test_lab3_exercise_1_tells_mode_2_apart():
+    """Exercise 1: mode 2 at least 1.3 % above mode 1 for the students' cars (so 1 % tells it apart), and the key says so."""
+    assert "(2 points, mode 1's frequency with vdm, the speed by hand)" in _cell(3, "lab3-09")
+    assert "at least 1.3 % above mode 1's" in _cell(3, "lab3-09")
+    ratios = [vdm.modal_analysis(student_data(s).vehicle).natural_frequency_hz[:2] for s in LAB23_STUDENTS]
+    assert min(f2 / f1 for f1, f2 in ratios) > 1.013
+    assert 0.0005 / min(f1 for f1, _ in ratios) < 0.001  # f_1 to three decimals: within 0.1 %
+    data = student_data("s001")
+    f2 = vdm.modal_analysis(data.vehicle).natural_frequency_hz[1]
+    assert "mode 2's frequency" in _keys(3)["lab3-q1-test"](data, 3.6 * 2 * f2 * data.vehicle.wheelbase)[1]
+
+
+def test_lab3_exercise_2_a_thousandth_of_a_hertz_finds_the_peak_to_six_thousandths_of_a_percent():
+    """Half a 0.001 Hz step at a peak above 9 Hz: at most 0.0056 %, within the key's 0.02 %."""
+    assert "(2 points, with vdm)" in _exercise(3, 2) and "a 0.001 Hz step finds it to 0.006 %" in _exercise(3, 2)
+    for student in LAB23_STUDENTS[::5]:
+        car = student_data(student).vehicle
+        fine = vdm.frequency_response(car, np.linspace(5.0, 15.0, 40_001)).peaks("front_wheel")[-1]
+        stepped = vdm.frequency_response(car, np.linspace(5.0, 15.0, 10_001)).peaks("front_wheel")[-1]
+        assert abs(stepped / fine - 1) <= 6e-5, student
+
+
+def test_lab3_exercises_3_and_4_the_lever_arms_swapped_are_told_apart_and_the_target_is_per_student():
+    """Exercises 3-4: sqrt(l_t / l_d) >= 1.017 over the students' data ranges ("at least 1.7 %"), the target damping ratio
+    drawn per student in 0.20-0.40, and the keys name the 2 missing, 2 pi, the lever arms and the tyre in series."""
+    assert "(2 points, by hand)" in _exercise(3, 3) and "at least 1.7 % off" in _exercise(3, 3)
+    assert "(2 points, by hand)" in _exercise(3, 4) and "Graded within 1 %, as Exercise 3" in _exercise(3, 4)
+    assert 'data.pick("lab3 target damping ratio", 0.20, 0.40, 0.01)' in _source(3, "lab3-18a")
+    assert np.sqrt((PAPER.wheelbase - 1.40) / 1.40) == pytest.approx(1.0177, abs=1e-4)  # l_d at most 1.40 m
+    keys = _keys(3)
+    targets = set()
+    for student in LAB23_STUDENTS[:40]:
+        data = student_data(student)
+        car, front = data.vehicle, data.vehicle.front
+        assert 1.00 <= car.front.cg_distance <= 1.40
+        zeta = data.pick("lab3 target damping ratio", 0.20, 0.40, 0.01)
+        targets.add(zeta)
+        sprung = car.mass * car.rear.cg_distance / car.wheelbase / 2
+        swapped = car.mass * car.front.cg_distance / car.wheelbase / 2
+        damper = 2 * zeta * np.sqrt(front.spring_stiffness * sprung)
+        assert "OTHER axle" in keys["lab3-q4-test"](data, 2 * zeta * np.sqrt(front.spring_stiffness * swapped))[1]
+        assert "omega_n in rad/s" in keys["lab3-q4-test"](data, damper / (2 * np.pi))[1]
+        assert "the 2 is missing" in keys["lab3-q4-test"](data, damper / 2)[1]
+        series = front.spring_stiffness * front.tire_stiffness / (front.spring_stiffness + front.tire_stiffness)
+        if abs(np.sqrt(front.spring_stiffness * swapped / (series * sprung)) - 1) > 0.02:  # else as the lever arms
+            assert "rigid tyre" in keys["lab3-q3-test"](data, front.damping / (2 * np.sqrt(series * sprung)))[1]
+        assert (
+            "OTHER axle"
+            in keys["lab3-q3-test"](data, front.damping / (2 * np.sqrt(front.spring_stiffness * swapped)))[1]
+        )
+    assert len(targets) > 10 and min(targets) >= 0.2 and max(targets) <= 0.4
+
+
+def test_lab3_written_part_anti_phase_input_bounces_only_a_coupled_car():
+    """The model answer: a car symmetric about its CG does not bounce under anti-phase input; the paper's car (K_12 =
+    -15.3 kN/rad) bounces 5.7 m/m at mode 1's frequency, and every student's car (lever arms unequal) bounces too."""
+    text = _cell(3, "lab3-20b")
+    assert "$K_{12} = -15.3$ kN/rad" in text and "5.7 m/m of bounce at 0.91 Hz" in text
+    half = PAPER.wheelbase / 2
+    symmetric = dataclasses.replace(
+        PAPER,
+        front=dataclasses.replace(PAPER.front, cg_distance=half),
+        rear=dataclasses.replace(PAPER.rear, cg_distance=half),
+    )
+    assert np.max(abs(vdm.frequency_response(symmetric, F, "anti_phase").get("body"))) < 1e-9
+    paper_k12 = 2 * (
+        PAPER.front.spring_stiffness * PAPER.front.cg_distance - PAPER.rear.spring_stiffness * PAPER.rear.cg_distance
+    )
+    assert paper_k12 / 1000 == pytest.approx(-15.3, abs=0.05)
+    f1 = vdm.modal_analysis(PAPER).natural_frequency_hz[0]
+    assert f"{f1:.2f}" == "0.91"
+    assert abs(vdm.frequency_response(PAPER, np.array([f1]), "anti_phase").get("body")[0]) == pytest.approx(
+        5.7, abs=0.05
+    )
+    for student in LAB23_STUDENTS[:24]:
+        car = student_data(student).vehicle
+        assert car.front.cg_distance < car.rear.cg_distance
+        f1 = vdm.modal_analysis(car).natural_frequency_hz[0]
+        assert abs(vdm.frequency_response(car, np.array([f1]), "anti_phase").get("body")[0]) > 0.1, student
+
+
+# ---- Lab 1 (issue 28, Deliver 4) ----
+
+STANDARD_G = 9.80665
+LAB1_STUDENTS = [f"s{k:03d}" for k in range(1, 41)]
+
+
+def _key_module(lab: int):
+    """The answer-key module of lab ``lab`` itself (its helpers, not only ``KEYS``)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(f"keys_lab{lab}_module", SOURCES.parent / "keys" / f"lab{lab}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _run_cell(lab: int, cell_id: str, data) -> dict:
+    """The names a locked code cell of lab ``lab`` defines, run with a student's ``data`` and car as its kernel would."""
+    namespace = {"data": data, "car": data.vehicle, "print": lambda *args, **kwargs: None}
+    exec(_source(lab, cell_id), namespace)
+    return namespace
+
+
+def _nbgrader(lab: int, cell_id: str) -> tuple[str, dict]:
+    (path,) = (SOURCES / f"lab{lab}").glob("*.ipynb")
+    (cell,) = (c for c in json.loads(path.read_text(encoding="utf-8"))["cells"] if c.get("id") == cell_id)
+    return cell["cell_type"], cell["metadata"].get("nbgrader", {})
+
+
+def _written_cells_are_nbgraders(lab: int, question_id: str):
+    """A locked markdown question, then the manually graded markdown answer of 2 points with the model answer and rubric."""
+    kind, meta = _nbgrader(lab, question_id)
+    assert kind == "markdown" and meta["locked"] and not meta["grade"] and not meta["solution"]
+    assert _source(lab, question_id).startswith("**Written part (2 points, graded by your instructor).**")
+    kind, meta = _nbgrader(lab, f"lab{lab}-written")
+    assert kind == "markdown"
+    assert meta == {
+        "grade": True,
+        "solution": True,
+        "locked": False,
+        "points": 2,
+        "grade_id": f"lab{lab}-written",
+        "schema_version": 3,
+        "task": False,
+    }
+    (path,) = (SOURCES / f"lab{lab}").glob("*.ipynb")
+    ids = [c.get("id") for c in json.loads(path.read_text(encoding="utf-8"))["cells"]]
+    assert ids.index(f"lab{lab}-written") == ids.index(question_id) + 1
+    assert "**Rubric (2 points).** 1 point:" in _cell(lab, f"lab{lab}-written")
+
+
+def _front_spring_mm(car, moment: float) -> float:
+    """One front spring's static deflection [mm] under the front axle's share of a ``moment`` about the rear axle [kg m]."""
+    return 1000 * moment * STANDARD_G / car.wheelbase / 2 / car.front.spring_stiffness
+
+
+def _rear_tyre_mm(car, moment: float, wheel: bool = True) -> float:
+    """One rear tyre's static deflection [mm]: the rear axle's share of a ``moment`` about the front axle [kg m], and its wheel."""
+    load = moment * STANDARD_G / car.wheelbase / 2 + (car.rear.unsprung_mass * STANDARD_G if wheel else 0.0)
+    return 1000 * load / car.rear.tire_stiffness
+
+
+def _front_wheel_n(car, moment: float, wheel: bool = True) -> float:
+    """One front tyre's static load [N]: the front axle's share of a ``moment`` about the rear axle [kg m], and its wheel."""
+    return moment * STANDARD_G / car.wheelbase / 2 + (car.front.unsprung_mass * STANDARD_G if wheel else 0.0)
+
+
+def test_lab1_luggage_outside_the_wheelbase_is_graded_on_the_moments_about_each_axle():
+    """Exercises 1-2: the lab prints the luggage the key draws; the answers by moments about the axles from the printed
+    inputs pass at the stated 0.3 %; the luggage moves them by 0.8 % or more (over 2 tolerances), so leaving it out, its
+    moment's sign and the lever arms swapped are each named."""
+    keys, module = _keys(1), _key_module(1)
+    assert "Graded within 0.3 %" in _cell(1, "lab1-11") and "take moments about the rear axle" in _cell(1, "lab1-11")
+    assert "Graded within 0.3 %" in _cell(1, "lab1-14") and module.LUGGAGE_TOLERANCE == 0.003
+    smallest = 1.0
+    for student in LAB1_STUDENTS:
+        data = student_data(student)
+        car, cell = data.vehicle, _run_cell(1, "lab1-11a", data)
+        mass, behind = cell["boot_load"], cell["boot_distance"]
+        assert (mass, behind) == module.boot_load(data) and 40 <= mass <= 100 and 0.6 <= behind <= 1.0
+        wheelbase, ld, lt = car.wheelbase, car.front.cg_distance, car.rear.cg_distance
+        spring = functools.partial(_front_spring_mm, car)
+        tyre = functools.partial(_rear_tyre_mm, car)
+        q1, q2 = spring(car.mass * lt - mass * behind), tyre(car.mass * ld + mass * (wheelbase + behind))
+        assert keys["lab1-q1-test"](data, float(f"{q1:.4g}"))[0], student
+        assert keys["lab1-q2-test"](data, float(f"{q2:.4g}"))[0], student
+        smallest = min(smallest, abs(spring(car.mass * lt) / q1 - 1))
+        assert "luggage is left out" in keys["lab1-q1-test"](data, spring(car.mass * lt))[1]
+        assert "outside the wheelbase" in keys["lab1-q1-test"](data, spring(car.mass * lt + mass * behind))[1]
+        assert "OTHER axle" in keys["lab1-q1-test"](data, spring(car.mass * ld - mass * behind))[1]
+        assert "own wheel" in keys["lab1-q2-test"](data, tyre(car.mass * ld + mass * (wheelbase + behind), False))[1]
+        assert (
+            "outside the wheelbase" in keys["lab1-q2-test"](data, tyre(car.mass * ld + mass * (wheelbase - behind)))[1]
+        )
+        no_wheel = tyre(car.mass * ld + mass * (wheelbase + behind), False)
+        if abs(tyre(car.mass * ld) - no_wheel) > 0.006 * q2:  # two slips 2 tolerances apart: each has its hint
+            assert "luggage is left out" in keys["lab1-q2-test"](data, tyre(car.mass * ld))[1]
+    assert smallest > 2 * module.LUGGAGE_TOLERANCE
+
+
+def test_lab1_spring_centre_is_where_vdms_k12_vanishes_and_three_figures_suffice():
+    """Exercise 3: vdm's K_12 vanishes at l_d = k_st L / (k_sd + k_st); over every pair of the students' springs that
+    answer to three significant figures is right at the stated 0.5 %; the swapped lever arms and l_t held are named."""
+    key = _keys(1)["lab1-q3-test"]
+    assert "In **m**, graded within 0.5 % (three significant figures suffice)" in _cell(1, "lab1-17")
+    assert "Exercise 3 asks where your car's CG would have to sit for it to vanish" in _cell(1, "lab1-05")
+    base = student_data("s001")
+    for ksd in np.arange(12e3, 22e3 + 1, 1000):
+        for kst in np.arange(12e3, 22e3 + 1, 1000):
+            data = dataclasses.replace(base, front_spring=float(ksd), rear_spring=float(kst))
+            car = data.vehicle
+            wheelbase = car.wheelbase
+            centre = kst * wheelbase / (ksd + kst)
+            moved = dataclasses.replace(
+                car,
+                front=dataclasses.replace(car.front, cg_distance=centre),
+                rear=dataclasses.replace(car.rear, cg_distance=wheelbase - centre),
+            )
+            assert abs(vdm.matrices(moved).stiffness[0, 1]) < 1e-9 * ksd * wheelbase
+            assert key(data, float(f"{centre:.3g}"))[0], (ksd, kst)
+            assert not key(data, 1.01 * centre)[0]
+            if abs(wheelbase - 2 * centre) > 0.01 * centre:
+                assert "own axle's lever arm" in key(data, wheelbase - centre)[1]
+            held = kst * car.rear.cg_distance / ksd
+            if abs(held / centre - 1) > 0.01:
+                assert "wheelbase is kept" in key(data, held)[1]
+    answers = {student_data(s).front_spring / student_data(s).rear_spring for s in ("s001", "s002", "s003")}
+    assert len(answers) == 3  # the spring centre is per student
+
+
+def test_lab1_written_part_a_load_at_the_cg_pitches_the_body_unless_it_is_at_the_spring_centre():
+    """The written part's cells and rubric; its model answer's numbers for the paper's car (the static solution of the full
+    K under 80 kg at the CG), and its claim that with rigid tyres K_12's sign gives the direction, the tyres reversing it
+    only for a CG within 4 cm of the spring centre (over the whole grid of the students' cars)."""
+    _written_cells_are_nbgraders(1, "lab1-22a")
+    text = _cell(1, "lab1-written")
+    ld, lt = PAPER.front.cg_distance, PAPER.rear.cg_distance
+    q = np.linalg.solve(vdm.matrices(PAPER).stiffness, [-80 * STANDARD_G, 0.0, 0.0, 0.0])
+    front, rear = -(q[0] + ld * q[1]), -(q[0] - lt * q[1])
+    assert q[1] < 0 and f"the front sinks {1000 * front:.1f} mm and the rear {1000 * rear:.1f} mm" in text
+    assert f"nose down by {-1000 * q[1]:.1f} mrad" in text and f"$l_d$ = {ld:.2f} m < $l_t$ = {lt:.2f} m" in text
+    cg, ksd, kst = np.meshgrid(np.arange(1.00, 1.405, 0.01), np.arange(12e3, 22.1e3, 500), np.arange(12e3, 22.1e3, 500))
+    wheelbase, tyre = PAPER.wheelbase, PAPER.front.tire_stiffness
+    rigid = np.sign(kst * (wheelbase - cg) - ksd * cg)  # +1: nose down (K_12 < 0)
+    series = np.sign((wheelbase - cg) * (1 / ksd + 1 / tyre) - cg * (1 / kst + 1 / tyre))
+    reversed_ = (rigid != series) & (rigid != 0)
+    distance = np.abs(cg - kst * wheelbase / (ksd + kst))[reversed_]
+    assert reversed_.any() and 0.03 < distance.max() <= 0.04
+    assert "the tyres reverse it only for a CG within 4 cm of the spring centre" in text
+    summary = _cell(1, "lab1-23")
+    assert "What to hand in: the notebook, with the four answers and the written part." in summary
+    assert "Graded within 1 %." in _cell(1, "lab1-20") and "About 90 minutes" in _cell(1, "lab1-00")
+
+
+# ---- Lab 6 (issue 28, Deliver 4) ----
+
+
+def test_lab6_exercise_1_is_the_wheel_load_with_the_passengers_by_hand():
+    """Exercise 1: the lab prints the passengers the key draws (inside the wheelbase for every student); N_0 by moments
+    about the rear axle passes at the stated 0.3 %; the passengers at the CG or ahead of it, the wheel's weight left out
+    and one passenger are named; it differs from student to student; Exercise 2 keeps the car as it is."""
+    keys, module = _keys(6), _key_module(6)
+    text = _cell(6, "lab6-11")
+    assert "**Exercise 1 (2 points), by hand.**" in text and "Graded within 0.3 %" in text
+    answers = []
+    for student in LAB6_STUDENTS:
+        data = student_data(student)
+        car, cell = data.vehicle, _run_cell(6, "lab6-11a", data)
+        mass, behind = cell["passenger_mass"], cell["passenger_distance"]
+        assert (mass, behind) == module.passengers(data) and behind < car.rear.cg_distance
+        load = functools.partial(_front_wheel_n, car)
+        lt, key = car.rear.cg_distance, keys["lab6-q1-test"]
+        right = load(car.mass * lt + 2 * mass * (lt - behind))
+        answers.append(right)
+        assert key(data, float(f"{right:.4g}"))[0], student
+        assert "do not sit at the CG" in key(data, load(car.mass * lt + 2 * mass * lt))[1]
+        assert "not ahead of it" in key(data, load(car.mass * lt + 2 * mass * (lt + behind)))[1]
+        assert "own weight" in key(data, load(car.mass * lt + 2 * mass * (lt - behind), False))[1]
+        assert "two passengers" in key(data, load(car.mass * lt + mass * (lt - behind)))[1]
+        assert "not a mass in kilograms" in key(data, right / STANDARD_G)[1]
+    assert len({round(a, 6) for a in answers[:3]}) == 3
+    exercise_2 = _exercise(6, 2)
+    assert "car as it is (no passengers, no lift-off)" in exercise_2
+    assert "`vdm.static_deflection(car).front_wheel_load`: Exercise 1 without the passengers" in exercise_2
+
+
+def test_lab6_tool_exercises_say_with_vdm_and_are_graded_as_stated():
+    """Exercises 2-4 are labelled (with vdm) and state the key's 2 %: 1.5 % off is right, 2.5 % off is not."""
+    keys = _keys(6)
+    data = student_data("s001")
+    for number, value in zip((2, 3, 4), _lab6_answers("s001")):
+        text = _exercise(6, number)
+        assert text.startswith(f"**Exercise {number} (2 points), with vdm.**") and text.endswith("Graded within 2 %.")
+        key = keys[f"lab6-q{number}-test"]
+        assert key(data, 1.015 * value)[0] and not key(data, 1.025 * value)[0]
+
+
+def test_lab6_written_part_replaces_the_two_sentences_and_its_model_answer_is_the_demo_table():
+    """The written part's cells and rubric replace the "Two sentences" comment; the model answer's numbers are section
+    3's table for the demo car (the source's id): skyhook has the lowest front tyre ratio, groundhook is worse than the
+    passive car on both tyre ratio and a_w."""
+    _written_cells_are_nbgraders(6, "lab6-23")
+    (path,) = (SOURCES / "lab6").glob("*.ipynb")
+    assert "Two sentences" not in path.read_text(encoding="utf-8")
+    data = student_data("demo")
+    car = data.vehicle
+    controllers = {
+        "passive": None,
+        "skyhook": vdm.active.skyhook(3000),
+        "groundhook": vdm.active.groundhook(1000),
+        "LQR": vdm.active.lqr(car),
+    }
+    table = {
+        name: ride.time_measures(vdm.simulate(car, roads.iso8608("C"), data.speed, 10.0, controller=c), car)
+        for name, c in controllers.items()
+    }
+    assert "for name, controller in cars.items()" in _source(6, "lab6-09")  # the table the question reads
+    sky, passive, ground = table["skyhook"], table["passive"], table["groundhook"]
+    assert min(table, key=lambda name: table[name].front.tire_load_ratio) == "skyhook"
+    assert ground.front.tire_load_ratio > passive.front.tire_load_ratio and ground.comfort > passive.comfort
+    text = _cell(6, "lab6-written")
+    assert f"For the demo car at {data.speed_kmh:.0f} km/h that is skyhook" in text
+    assert f"{sky.front.tire_load_ratio:.3f} against {passive.front.tire_load_ratio:.3f} for the passive car" in text
+    assert (
+        f"$a_w$ {sky.comfort:.3f} against {passive.comfort:.3f} m/s², for {sky.front.actuator_power:.1f} W per wheel"
+        in text
+    )
+    assert f"({ground.front.tire_load_ratio:.3f} and {ground.comfort:.3f} m/s²)" in text
+    assert "What to hand in: the notebook, with the four answers and the written part." in _cell(6, "lab6-24")
+
+
+# ---- Lab 4 and Lab 5 (issue 28, Deliver 4) ----
+# Lab 4: Exercise 1 the track's RMS within a per-student band (n = f / V), tolerances stated and sized, the written part.
+# Lab 5: Exercise 2 the RMS tyre force of a per-student lift-off rate, the Explore starting on no answer, the written part.
+
+LAB45_STUDENTS = [f"s{k:03d}" for k in range(1, 301)]
+
+
+def _lab45_answers(lab: int):
+    import answers_lab4
+    import answers_lab5
+
+    return {4: answers_lab4, 5: answers_lab5}[lab]
+
+
+def _written_cells(lab: int) -> tuple[dict, dict]:
+    """Lab ``lab``'s written question cell and its manually graded answer cell (source notebook)."""
+    (path,) = (SOURCES / f"lab{lab}").glob("*.ipynb")
+    cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+    (k,) = (i for i, c in enumerate(cells) if c.get("id") == f"lab{lab}-written")
+    return cells[k - 1], cells[k]
+
+
+@pytest.mark.parametrize("lab", [4, 5])
+def test_lab45_written_part_is_a_manually_graded_cell_with_a_rubric(lab):
+    question, answer = _written_cells(lab)
+    assert "".join(question["source"]).startswith("**Written part (2 points, graded by your instructor).**")
+    assert question["metadata"]["nbgrader"]["locked"] and not question["metadata"]["nbgrader"]["grade"]
+    assert answer["cell_type"] == "markdown" and answer["metadata"]["nbgrader"] == {
+        "grade": True,
+        "solution": True,
+        "locked": False,
+        "points": 2,
+        "grade_id": f"lab{lab}-written",
+        "schema_version": 3,
+        "task": False,
+    }
+    assert "**Rubric (2 points).** 1 point: " in "".join(answer["source"])
+    (path,) = (SOURCES / f"lab{lab}").glob("*.ipynb")
+    assert "Two sentences" not in path.read_text(encoding="utf-8")
+
+
+def test_lab4_exercise_1_bands_keep_every_harmonic_off_their_edges():
+    """The band's edges (0.54 + 0.05 i, 1.84 + 0.05 i Hz) and the speeds (multiples of 6 km/h) keep every harmonic
+    f_k = k V / 100 at least 1/150 Hz from an edge ("no harmonic lies within 0.006 Hz"); every band keeps 3 or more
+    harmonics; the answers of s001-s003 differ."""
+    text = _cell(4, "lab4-11")
+    assert "No harmonic lies within 0.006 Hz of an edge of any band" in text and "Graded within 1 %" in text
+    assert "whole track's 53.1 mm" in text and f"{1000 * np.sqrt(roads.gillespie().variance):.1f}" == "53.1"
+    module = _lab45_answers(4)
+    gaps, counts = [], []
+    for student in LAB45_STUDENTS:
+        data = student_data(student)
+        low, high = module.band(student)
+        frequency = np.arange(1, 51) * data.speed / 100
+        gaps.append(np.min(np.abs(np.r_[frequency - low, frequency - high])))
+        counts.append(np.count_nonzero((frequency >= low) & (frequency <= high)))
+    assert min(gaps) >= 1 / 150 - 1e-9 and min(counts) >= 3
+    assert len({round(module.answers(s)["q1"], 9) for s in ("s001", "s002", "s003")}) == 3
+    assert 'band_low = data.pick("lab4 band low [Hz]", 0.54, 0.99, 0.05)' in _source(4, "lab4-11b")
+
+
+def test_lab4_exercise_1_key_names_its_slips():
+    """The hand answer (Gillespie's G by formula) passes; A^2 for A^2/2, the whole track, V in km/h, amplitudes added,
+    and the PSD integral over the band (where it is told apart) get their hints; the longest wave kept carries most."""
+    key = _keys(4)["lab4-q1-test"]
+    module = _lab45_answers(4)
+    track = roads.gillespie()
+    n = np.linspace(0.01, 0.5, 1000)
+    assert np.all(np.diff(track.psd(n)) < 0)  # "the longest wave kept carrying the most"
+    for student in ("s001", "s002", "s003", "s004", "s005", "s006"):
+        data = student_data(student)
+        right = module.answers(student)["q1"]
+        assert key(data, right)[0] and key(data, float(f"{right:.3g}"))[0]
+        assert "A^2 / 2" in key(data, np.sqrt(2) * right)[1]
+        assert "whole track" in key(data, 1000 * np.sqrt(track.variance))[1]
+        low, high = module.band(student)
+        frequency = track.wavenumber * data.speed_kmh
+        kmh = 1000 * np.sqrt(np.sum(track.amplitude[(frequency >= low) & (frequency <= high)] ** 2 / 2))
+        assert "V in m/s" in key(data, kmh)[1]
+        inside = (track.wavenumber * data.speed >= low) & (track.wavenumber * data.speed <= high)
+        assert "not their amplitudes" in key(data, 1000 * np.sum(track.amplitude[inside]))[1]
+        band = np.linspace(low / data.speed, high / data.speed, 100_001)
+        integral = 1000 * np.sqrt(scipy.integrate.trapezoid(track.psd(band), band))
+        if abs(integral / right - 1) > 0.02:
+            assert "PSD integrated over the band" in key(data, integral)[1]
+
+
+def test_lab4_exercises_2_to_4_tolerances_are_the_stated_ones_and_accept_what_they_say():
+    """Exercise 2 within 1 %, Exercise 3 within 0.5 % (the damped frequency of mode 1 under 0.4 % from the natural one on
+    every student's car, f_1 to three figures and lambda to four pass; mode 2 is named), Exercise 4 within 1 % (a four
+    times finer step moves the peak by under 0.5 %)."""
+    keys = _keys(4)
+    assert "Graded within 1 % (your speed is exact)" in _exercise(4, 2)
+    assert "Graded within 0.5 %" in _exercise(4, 3) and "under 0.4 % on every student's car" in _exercise(4, 3)
+    assert "Graded within 1 % (a four times finer time step or a longer run moves the peak by under 0.5 %)" in (
+        _exercise(4, 4)
+    )
+    assert "(by hand)" not in _exercise(4, 4) and "with vdm" in _exercise(4, 4)
+    gaps = []
+    for student in LAB45_STUDENTS[:120]:
+        zeta = vdm.modal_analysis(student_data(student).vehicle).damping_ratio[0]
+        gaps.append(1 - np.sqrt(1 - zeta**2))
+    assert max(gaps) < 0.004
+    bump = roads.bump(0.05, 0.5, 5.0)
+    for student in ("s001", "s002", "s003"):
+        data = student_data(student)
+        modes = vdm.modal_analysis(data.vehicle)
+        f1 = float(f"{modes.natural_frequency_hz[0]:.3g}")
+        assert keys["lab4-q3-test"](data, float(f"{data.speed / f1:.4g}"))[0]
+        assert keys["lab4-q3-test"](data, data.speed / modes.damped_frequency_hz[0])[0]
+        if modes.natural_frequency_hz[1] > 1.01 * modes.natural_frequency_hz[0]:
+            assert "mode 2" in keys["lab4-q3-test"](data, data.speed / modes.natural_frequency_hz[1])[1]
+        assert keys["lab4-q2-test"](data, float(f"{data.speed / 100:.3g}"))[0]
+        coarse = vdm.simulate(data.vehicle, bump, data.speed, 4.0)
+        step = coarse.time[1] - coarse.time[0]
+        fine = vdm.simulate(data.vehicle, bump, data.speed, 8.0, dt=step / 4)
+        peaks = [np.max(np.abs(r.get("body"))) for r in (coarse, fine)]
+        assert abs(peaks[1] / peaks[0] - 1) < 0.005
+        assert keys["lab4-q4-test"](data, 1000 * peaks[1])[0]
+
+
+def test_lab4_written_part_model_answer_and_its_low_speed_claim():
+    """The model answer's numbers (the paper's car at 72 km/h), and its claim that with a comb spacing below both
+    widths the track's body acceleration RMS is already close (within 5 %) to the PSD's, at and around the speed."""
+    _, answer = _written_cells(4)
+    text = " ".join("".join(answer["source"]).split())
+    track = roads.gillespie()
+    modes = vdm.modal_analysis(PAPER)
+    widths = 2 * modes.damping_ratio[:2] * modes.natural_frequency_hz[:2]
+    assert f"20 m/s / 100 m = {20 / track.length:.2f} Hz" in text
+    assert f"$2\\zeta f_n$ are {widths[0]:.2f} and {widths[1]:.2f} Hz, narrower than the spacing" in text
+    assert "0.35 / 0.53 / 0.44 / 0.72 m/s² at 50 / 55 / 60 / 65 km/h" in text  # as lab4-08, tested above
+    band = (track.wavenumber[0] / 2, track.wavenumber[-1] + track.wavenumber[0] / 2)
+    for student in ("s001", "s022", "s033"):  # the comb spacing V / L_p below both widths
+        data = student_data(student)
+        car = data.vehicle
+        m = vdm.modal_analysis(car)
+        assert data.speed / track.length < np.min(2 * m.damping_ratio[:2] * m.natural_frequency_hz[:2])
+        for kmh in (data.speed_kmh - 4, data.speed_kmh, data.speed_kmh + 4):
+            on_track = vdm.steady_state_response(car, track, kmh / 3.6).summary("acceleration")["body"].rms
+            from_psd = ride.random_response(car, track, kmh / 3.6, band=band).rms("body", "acceleration")
+            assert on_track / from_psd == pytest.approx(1, abs=0.05), (student, kmh)
+    longer = roads.gillespie(length=1000.0, harmonics=500)  # "so would a longer profile": spacing V / 1 km
+    assert "so would a longer profile over the same band, once its spacing is well below the widths" in text
+    for kmh in (50, 55, 60, 65):
+        on_track = vdm.steady_state_response(PAPER, longer, kmh / 3.6).summary("acceleration")["body"].rms
+        from_psd = ride.random_response(PAPER, track, kmh / 3.6, band=band).rms("body", "acceleration")
+        assert on_track / from_psd == pytest.approx(1, abs=0.01), kmh
+
+
+def test_lab5_exercise_2_is_the_tyre_force_of_the_students_lift_off_rate():
+    """The hand answer (tests/answers_lab5.py, statistics.NormalDist) passes the key, its force gives the student's P by
+    vdm's own lift-off formula, and the key names the slips: per axle, kN, the wheel's weight left out, two-sided,
+    Table I's 40 kg wheel."""
+    from statistics import NormalDist
+
+    key = _keys(5)["lab5-q2-test"]
+    module = _lab45_answers(5)
+    text = _exercise(5, 2)
+    assert "(2 points, by hand)" in text and "Graded within 0.5 %" in text and "in **N**" in text
+    assert 'data.pick("lab5 lift-off probability", 0.0001, 0.0010, 0.0001)' in _source(5, "lab5-15b")
+    assert "answer_q2 = None  # your answer, in N" in _source(5, "lab5-16")
+    values = []
+    for student in ("s001", "s002", "s003", "s004", "s005", "s006"):
+        data = student_data(student)
+        car = data.vehicle
+        sigma = module.answers(student)["q2"]
+        values.append(sigma)
+        p = data.pick("lab5 lift-off probability", 0.0001, 0.0010, 0.0001)
+        static = vdm.static_deflection(car)
+        assert NormalDist().cdf(-static.front_wheel_load / sigma) == pytest.approx(p, rel=1e-9)
+        assert key(data, sigma)[0] and key(data, float(f"{sigma:.4g}"))[0]
+        z = NormalDist().inv_cdf(1 - p)
+        assert key(data, static.front_wheel_load / float(f"{z:.3g}"))[0]  # Phi^-1 to three figures
+        assert "per wheel or per axle?" in key(data, 2 * sigma)[1]
+        assert "newtons or kilonewtons?" in key(data, sigma / 1000)[1]
+        assert "own (unsprung) weight" in key(data, static.front_axle_load / 2 / z)[1]
+        assert "one-sided" in key(data, static.front_wheel_load / NormalDist().inv_cdf(1 - p / 2))[1]
+        assert "40 kg" in key(data, (static.front_wheel_load - 10 * 9.80665) / z)[1]
+    assert len({round(v, 6) for v in values[:3]}) == 3
+
+
+def test_lab5_exercise_3_stays_consistent_with_exercise_2():
+    """Exercise 3's P is vdm's Phi(-N0 / sigma_F) with the same N0 (the static wheel load with the wheel's weight) and
+    one tail, as Exercise 2 states; the exercises are labelled with vdm / by hand."""
+    from statistics import NormalDist
+
+    third = _exercise(5, 3)
+    assert "(2 points, with vdm)" in third and "the same $P = \\Phi(-N_0/\\sigma_F)$ as in Exercise 2" in third
+    first = _cell(5, "lab5-12")
+    assert "**Exercise 1 (2 points, with vdm).**" in first and "Graded within 0.2 %" in first
+    for student in ("s001", "s002", "s003"):
+        data = student_data(student)
+        car = data.vehicle
+        response = ride.random_response(car, roads.iso8608("C"), data.speed)
+        holding = ride.road_holding(response, car)
+        wheel_load = car.mass * 9.80665 * car.rear.cg_distance / car.wheelbase / 2 + car.front.unsprung_mass * 9.80665
+        sigma = response.rms("front_tire_force")
+        assert holding.front.lift_off_probability == pytest.approx(NormalDist().cdf(-wheel_load / sigma), rel=1e-6)
+
+
+def test_lab5_explore_starts_on_a_design_that_is_no_answer():
+    """The Explore's sliders start at springs x0.5, dampers x2: the ride-frequency limit refuses it for every student
+    (so it is no design of Exercise 4), and its a_w is not Exercise 1's (the car as it is) within 2 %."""
+    source = _source(5, "lab5-11")
+    assert "FloatSlider(value=0.5, min=0.5" in source and "FloatSlider(value=2.0, min=0.5" in source
+    assert "start at springs ×0.5 and dampers ×2" in _cell(5, "lab5-10")
+    for student in LAB45_STUDENTS:
+        car = student_data(student).vehicle
+        start = scaled_design(car, 0.5, 2.0)
+        assert (
+            min(
+                ride.ride_frequency(start, start.front, start.rear), ride.ride_frequency(start, start.rear, start.front)
+            )
+            < 1.0
+        )
+    for student in ("s001", "s002", "s003", "s004", "s005", "s006"):
+        data = student_data(student)
+        start = scaled_design(data.vehicle, 0.5, 2.0)
+        shown = ride.weighted_rms(ride.random_response(start, roads.iso8608("C"), data.speed), start)
+        assert abs(shown / _lab45_answers(5).answers(student)["q1"] - 1) > 0.05
+
+
+def test_lab5_written_part_model_answer_is_student_s001s_and_the_rubric_names_the_usual_bound():
+    """The model answer's numbers are s001's (the solution's design, its neighbours and the car as it is), and the
+    rubric's "usually the 1.0 Hz ride-frequency floor ... for some cars also the road-holding limit" holds over s001-s024:
+    one spring step softer always misses a ride frequency; one damper step lighter misses nothing or road holding."""
+    from vdm.labs import DAMPER_SCALES, SPRING_SCALES
+
+    _, answer = _written_cells(5)
+    text = " ".join("".join(answer["source"]).split())
+    assert "**Rubric (2 points).**" in text and "for some cars also the road-holding limit" in text
+
+    def solution(target):
+        best = None
+        for i, s in enumerate(SPRING_SCALES):
+            design = scaled_design(target.vehicle, s, 1.0)
+            f = (
+                ride.ride_frequency(design, design.front, design.rear),
+                ride.ride_frequency(design, design.rear, design.front),
+            )
+            if not (1.0 <= min(f) and max(f) <= 1.6):
+                continue
+            for j in range(len(DAMPER_SCALES)):
+                m = target.grid.measures(i, j)
+                if m.road_holding <= 0.35 and m.working_space <= 0.1 and (best is None or m.comfort < best[0]):
+                    best = (m.comfort, i, j)
+        return best
+
+    data = student_data("s001")
+    target = DesignTarget(data.vehicle, data.speed)
+    comfort, i, j = solution(target)
+    checks = {c.label: c for c in target.checks(SPRING_SCALES[i], DAMPER_SCALES[j])}
+    as_is = {c.label: c for c in target.checks(1.0, 1.0)}
+    softer = target.grid.measures(i - 1, j)
+    quoted = [
+        f"springs ×{SPRING_SCALES[i]:.2f} and dampers ×{DAMPER_SCALES[j]:.2f}",
+        f"front ride frequency is {checks['front ride frequency'].value:.2f} Hz",
+        f"(sag {1000 * vdm.static_deflection(scaled_design(data.vehicle, SPRING_SCALES[i], 1)).front_spring:.0f} mm)",
+        f"(×{SPRING_SCALES[i - 1]:.2f}, a_w {softer.comfort:.3f} m/s²)",
+        f"tyre-load ({checks['RMS dynamic tyre load / static load'].value:.3f} against 0.35)",
+        f"travel ({checks['3-sigma suspension travel'].value:.1f} against 100 mm)",
+        f"a_w {comfort:.3f} m/s² against {as_is['comfort a_w'].value:.3f} for my car as it is",
+        f"(front {as_is['front ride frequency'].value:.3f} Hz, sag {1000 * vdm.static_deflection(data.vehicle).front_spring:.0f} mm)",
+        f"{100 * (SPRING_SCALES[i] - 1):.0f} % stiffer springs cost {100 * (comfort / as_is['comfort a_w'].value - 1):.0f} % in a_w",
+    ]
+    for words in quoted:
+        assert words in text, words
+    assert "front ride frequency" in [
+        c.label for c in target.checks(SPRING_SCALES[i - 1], DAMPER_SCALES[j]) if not c.meets
+    ]
+    for k in (j - 1, j + 1):
+        assert target.grid.measures(i, k).comfort >= comfort  # the dampers at the comfort optimum for that spring
+    for student in LAB45_STUDENTS[:24]:
+        data = student_data(student)
+        target = DesignTarget(data.vehicle, data.speed)
+        _, i, j = solution(target)
+        softer = {c.label for c in target.checks(SPRING_SCALES[i - 1], DAMPER_SCALES[j]) if not c.meets}
+        lighter = {c.label for c in target.checks(SPRING_SCALES[i], DAMPER_SCALES[j - 1]) if not c.meets}
+        assert softer & {"front ride frequency", "rear ride frequency"}, student
+        assert lighter <= {"RMS dynamic tyre load / static load"}, student

@@ -112,6 +112,23 @@ class StudentData:
         inertia = round(self.dynamic_index * self.mass * self.front_cg_distance * rear_cg, -1)
         return dataclasses.replace(paper, mass=self.mass, pitch_inertia=inertia, front=front, rear=rear)
 
+    def pick(self, name: str, low: float, high: float, step: float) -> float:
+        """An exercise's own per-student number: one of ``low, low + step, ..., high``, drawn from the id and ``name``.
+
+        The same student and ``name`` always give the same value, and adding an exercise's number
+        changes none of the others (each is drawn from its own seed, not from a shared sequence).
+        A lab prints it with the exercise; its answer key draws it again from the same id.
+
+        Parameters
+        ----------
+        name : str
+            What the number is, e.g. ``"lab1 boot load [kg]"`` (part of the seed).
+        low, high, step : float
+            The grid, in the number's unit; ``high`` is included.
+        """
+        seed = hashlib.sha256(f"vdm-labs/{self.student}/{name}".encode()).digest()[:8]
+        return _pick(np.random.default_rng(int.from_bytes(seed, "big")), low, high, step)
+
     @property
     def speed(self) -> float:
         """Vehicle speed [m/s]."""
@@ -134,21 +151,38 @@ def _pick(rng: np.random.Generator, low: float, high: float, step: float) -> flo
     return round(low + step * int(rng.integers(count)), 10)
 
 
+#: Largest ratio of the front and rear ride frequencies a student's car may have. Lab 5 scales both axles' springs
+#: by one factor into a 1.0-1.6 Hz window, which a car with a ratio above 1.6 can never meet; real cars keep the
+#: two within a few tens of per cent (Olley's flat ride asks for the front about 16 % below the rear).
+MAX_RIDE_FREQUENCY_RATIO = 1.5
+
+
+def _ride_frequency_ratio(mass: float, front_cg_distance: float, front_spring: float, rear_spring: float) -> float:
+    """Larger over smaller ride frequency of the two ends (lever-rule sprung mass per wheel, spring and tyre in series)."""
+    paper = presets.paper()
+    wheelbase = paper.wheelbase
+    rates = [k * paper.front.tire_stiffness / (k + paper.front.tire_stiffness) for k in (front_spring, rear_spring)]
+    masses = [mass * (wheelbase - front_cg_distance) / wheelbase, mass * front_cg_distance / wheelbase]
+    front, rear = (math.sqrt(rate / m) for rate, m in zip(rates, masses, strict=True))
+    return max(front, rear) / min(front, rear)
+
+
 def student_data(student: str) -> StudentData:
     """The data of student ``student``: the same id always gives the same data.
 
     Ranges (realistic for a mid-size car, around the paper's values): m_v 1200-1800 kg,
     DI 0.80-1.20, l_d 1.00-1.40 m, springs 12-22 kN/m and dampers 200-400 N s/m per wheel,
-    V 36-108 km/h.
+    V 36-108 km/h. The two springs are drawn again (from a seed of their own) while the front and
+    rear ride frequencies differ by more than :data:`MAX_RIDE_FREQUENCY_RATIO`: about 1 student in 20.
     """
     if not isinstance(student, str) or not student.strip():
         raise ValueError(
             f"student must be a non-empty id (your hub user name or the id your instructor gave), got {student!r}"
         )
-    seed = int.from_bytes(hashlib.sha256(f"vdm-labs/{student.strip()}".encode()).digest()[:8], "big")
+    student = student.strip()
+    seed = int.from_bytes(hashlib.sha256(f"vdm-labs/{student}".encode()).digest()[:8], "big")
     rng = np.random.default_rng(seed)
-    return StudentData(
-        student=student.strip(),
+    values = dict(
         mass=_pick(rng, 1200, 1800, 10),
         dynamic_index=_pick(rng, 0.80, 1.20, 0.01),
         front_cg_distance=_pick(rng, 1.00, 1.40, 0.01),
@@ -158,6 +192,17 @@ def student_data(student: str) -> StudentData:
         rear_damping=_pick(rng, 200, 400, 10),
         speed_kmh=_pick(rng, 36, 108, 6),
     )
+    again = np.random.default_rng(
+        int.from_bytes(hashlib.sha256(f"vdm-labs/{student}/springs".encode()).digest()[:8], "big")
+    )
+    while (
+        _ride_frequency_ratio(
+            values["mass"], values["front_cg_distance"], values["front_spring"], values["rear_spring"]
+        )
+        > MAX_RIDE_FREQUENCY_RATIO
+    ):
+        values["front_spring"], values["rear_spring"] = _pick(again, 12e3, 22e3, 500), _pick(again, 12e3, 22e3, 500)
+    return StudentData(student=student, **values)
 
 
 def recorded(answer, unit: str) -> None:
@@ -228,17 +273,19 @@ def submit(question: str, answer) -> None:
     display({ANSWER_MIME: record, "text/plain": f"Answer handed in for {question}."}, raw=True)
 
 
-def unit_slips(unit: str) -> list[tuple[float, str]]:
+def unit_slips(unit: str, per_wheel: bool = True) -> list[tuple[float, str]]:
     """``(factor, hint)`` for the slips of units every answer in ``unit`` can suffer.
 
     Per wheel or per axle in every form: a stiffness, mass, load or damping doubled or
     halved (x 2, x 1/2), and what that does under a square root, as in a frequency or a
-    damping ratio (x sqrt 2, x 1/sqrt 2); then the unit's own slips: 2 pi (Hz, rad/s),
+    damping ratio (x sqrt 2, x 1/sqrt 2) — left out with ``per_wheel=False``, for an answer
+    the count of wheels cannot change (a node's position: a common factor on both axles'
+    rates leaves it where it is); then the unit's own slips: 2 pi (Hz, rad/s),
     1000 (mm/m, N/kN), 3.6 (km/h, m/s).
     """
     wheels = "each axle has two wheels: per wheel or per axle?"
     root = math.sqrt(2.0)
-    slips = [(2.0, wheels), (0.5, wheels), (root, wheels), (1 / root, wheels)]
+    slips = [(2.0, wheels), (0.5, wheels), (root, wheels), (1 / root, wheels)] if per_wheel else []
     if unit in ("mm", "m"):
         slips += [(1000.0, "millimetres or metres?"), (1e-3, "millimetres or metres?")]
     if unit.split(" ")[0].split("/")[0] == "N":  # N, N/m, N/rad, N s/m
@@ -252,7 +299,9 @@ def unit_slips(unit: str) -> list[tuple[float, str]]:
     return slips
 
 
-def verdict(answer, expected: float, unit: str, tolerance: float = 0.02, slips=()) -> tuple[bool, str]:
+def verdict(
+    answer, expected: float, unit: str, tolerance: float = 0.02, slips=(), per_wheel: bool = True
+) -> tuple[bool, str]:
     """``(right, message)``: is ``answer`` within ``tolerance`` (relative) of ``expected``, and if not, a hint.
 
     Parameters
@@ -272,11 +321,13 @@ def verdict(answer, expected: float, unit: str, tolerance: float = 0.02, slips=(
         right answer is not passed as right); a wrong value within ``tolerance`` of the
         right one cannot be told apart and is left out. The message never says higher
         or lower and never contains the right value.
+    per_wheel : bool
+        Whether the per-wheel/per-axle slips of :func:`unit_slips` apply (default True).
     """
     value, problem = finite_number(answer, unit)
     if value is None:
         return False, problem
-    candidates = list(slips) + [(factor * expected, hint) for factor, hint in unit_slips(unit)]
+    candidates = list(slips) + [(factor * expected, hint) for factor, hint in unit_slips(unit, per_wheel)]
     off_right = abs(value - expected)
     for wrong, hint in candidates:
         if math.isclose(wrong, expected, rel_tol=tolerance):

@@ -1,4 +1,4 @@
-"""Answer keys of Lab 5 (design trade-offs): a_w on ISO 8608 class C, road holding, lift-off, a design."""
+"""Answer keys of Lab 5 (design trade-offs): a_w on ISO 8608 class C, the tyre force of a lift-off rate, lift-off, a design."""
 
 import math
 
@@ -7,6 +7,7 @@ from scipy.stats import norm
 import vdm
 from vdm.grading import finite_number, verdict
 from vdm.labs import DesignTarget
+from vdm.statics import STANDARD_GRAVITY
 
 
 def _analysis(data):
@@ -14,7 +15,10 @@ def _analysis(data):
 
 
 def weighted_acceleration(data, answer):
-    """Exercise 1: a_w, the Wk-weighted RMS acceleration at the seat [m/s^2] (ISO 2631-1)."""
+    """Exercise 1: a_w, the Wk-weighted RMS acceleration at the seat [m/s^2] (ISO 2631-1).
+
+    To 0.2 %: vdm's a_w is exact and the exercise asks for four figures (within 0.05 %); a looser tolerance would grade
+    right numbers the notebook prints for other reasons (s003's a_w is 0.997 m/s^2, 0.3 % from the 1 of "1-1.6 Hz")."""
     car = data.vehicle
     analysis = _analysis(data)
     expected = vdm.ride.weighted_rms(analysis, car)
@@ -24,7 +28,7 @@ def weighted_acceleration(data, answer):
         answer,
         expected,
         "m/s^2",
-        0.02,
+        0.002,
         slips=[
             (unweighted, "a_w is the Wk-WEIGHTED acceleration at the seat, not the plain RMS at the CG."),
             (at_72, "that is at 72 km/h: use your own speed."),
@@ -32,16 +36,40 @@ def weighted_acceleration(data, answer):
     )
 
 
-def front_load_ratio(data, answer):
-    """Exercise 2: RMS dynamic tyre load / static load at the FRONT wheel [-]."""
-    holding = vdm.ride.road_holding(_analysis(data), data.vehicle)
+LIFT_OFF = ("lab5 lift-off probability", 0.0001, 0.0010, 0.0001)
+"""Exercise 2's lift-off probability P, drawn per student (``data.pick``): 0.01-0.1 % of the time. Below 0.1 % the
+two-sided slip, Phi^-1(1 - P/2), stays 1.8 % or more from the wheel's weight left out and from a 40 kg wheel (at 2 %
+they cross for some cars), so each slip gets its own hint."""
+
+
+def rms_force_for_lift_off(data, answer):
+    """Exercise 2: the RMS dynamic front tyre force sigma [N] at which a front wheel leaves the road a fraction P of
+    the time: the contact force N0 + F is Gaussian, P = Phi(-N0 / sigma), so sigma = N0 / Phi^-1(1 - P), with N0
+    the static front wheel load (sprung weight by the lever rule, per wheel, plus the wheel's own weight).
+
+    To 0.5 %: the inputs are exact, Phi^-1 to three figures is within 0.2 %; the nearest slip (a 40 kg wheel) is 1.6 %
+    away."""
+    car = data.vehicle
+    probability = data.pick(*LIFT_OFF)
+    statics = vdm.static_deflection(car)
+    wheel_load = statics.front_wheel_load
+    sprung_only = statics.front_axle_load / car.front.wheels
+    z = norm.isf(probability)
+    expected = wheel_load / z
     return verdict(
         answer,
-        holding.front.ratio,
-        "-",
-        0.02,
+        expected,
+        "N",
+        0.005,
         slips=[
-            (holding.rear.ratio, "that is the rear axle; the question asks for the front."),
+            (sprung_only / z, "the static wheel load N0 holds the wheel's own (unsprung) weight too."),
+            (wheel_load / norm.isf(probability / 2), "one-sided: the wheel leaves the road only when the load falls."),
+            (
+                (wheel_load - (car.front.unsprung_mass - 40) * STANDARD_GRAVITY) / z,
+                "the unsprung mass of your car is vdm.presets.paper()'s, 50 kg per wheel (Lab 1), not Table I's 40 kg.",
+            ),
+            (wheel_load * z, "P = Phi(-N0 / sigma): solve it for sigma."),
+            (-expected, "the sign: an RMS force is positive."),
         ],
     )
 
@@ -97,7 +125,7 @@ def design_meets_target(data, answer):
 
 KEYS = {
     "lab5-q1-test": weighted_acceleration,
-    "lab5-q2-test": front_load_ratio,
+    "lab5-q2-test": rms_force_for_lift_off,
     "lab5-q3-test": lift_off_probability,
     "lab5-q4-test": design_meets_target,
 }

@@ -1,33 +1,73 @@
-"""Answer keys of Lab 6 (nonlinear and active): wheel load, pothole contact, bump-stop force, skyhook comfort."""
+"""Answer keys of Lab 6 (nonlinear and active): the wheel load with passengers (by hand), pothole contact, bump-stop
+force, skyhook comfort (with vdm)."""
 
 import dataclasses
 
 import vdm
 from vdm import active, ride
-from vdm.grading import verdict
+from vdm.grading import finite_number, verdict
 
 G = 9.80665  # standard gravity [m/s^2]
 
 
+def judged(answer, expected, unit, tolerance, slips):
+    """:func:`verdict` with the slips more than two tolerances from the right answer (nearer ones are left out:
+    they would catch a right answer's rounding), the one nearest the answer first (two slips can be close)."""
+    kept = [(wrong, hint) for wrong, hint in slips if abs(wrong - expected) > 2 * tolerance * abs(expected)]
+    value, _ = finite_number(answer, unit)
+    if value is not None:
+        kept.sort(key=lambda slip: abs(slip[0] - value))
+    return verdict(answer, expected, unit, tolerance, slips=kept)
+
+
+def passengers(data) -> tuple[float, float]:
+    """The student's two rear-seat passengers: each one's mass [kg] and how far behind the CG they sit [m], as the lab draws them."""
+    mass = data.pick("lab6 rear passenger mass [kg]", 60, 100, 5)
+    return mass, data.pick("lab6 rear passengers behind the CG [m]", 0.70, 1.10, 0.05)
+
+
 def static_wheel_load(data, answer):
-    """Exercise 1: the static load of one front tyre on the road [N] (body share by the lever rule plus the wheel)."""
+    """Exercise 1: the static load of one front tyre on the road with two rear passengers [N]:
+    (m_v l_t + 2 m_p (l_t - a)) g / L / 2 + m_d g (moments about the rear axle, plus the wheel)."""
     car = data.vehicle
-    expected = vdm.static_deflection(car).front_wheel_load
-    body = car.mass * G * car.rear.cg_distance / car.wheelbase / 2
-    return verdict(
-        answer,
-        expected,
-        "N",
-        0.01,
-        slips=[
-            (body, "the wheel's own weight m_d g also rests on the tyre."),
-            (
-                car.mass * G * car.front.cg_distance / car.wheelbase / 2 + car.front.unsprung_mass * G,
-                "the front wheel carries m_v l_t / L / 2: the OTHER axle's lever arm.",
-            ),
-            (expected / G, "a load is a force in newtons, not a mass in kilograms: multiply by g."),
-        ],
+    mass, behind = passengers(data)
+    total = car.mass + 2 * mass
+    front_cg = (car.mass * car.front.cg_distance + 2 * mass * (car.front.cg_distance + behind)) / total
+    loaded = dataclasses.replace(
+        car,
+        mass=total,
+        front=dataclasses.replace(car.front, cg_distance=front_cg),
+        rear=dataclasses.replace(car.rear, cg_distance=car.wheelbase - front_cg),
     )
+    expected = vdm.static_deflection(loaded).front_wheel_load
+    lt, ld, wheel = car.rear.cg_distance, car.front.cg_distance, car.front.unsprung_mass * G
+
+    def per_wheel(moment, own=wheel):  # [kg m] about the rear axle -> [N] on one front tyre
+        return moment * G / car.wheelbase / 2 + own
+
+    body = car.mass * lt
+    slips = [
+        (per_wheel(body + 2 * mass * (lt - behind), own=0.0), "the wheel's own weight m_d g also rests on the tyre."),
+        (
+            per_wheel(body + 2 * mass * lt),
+            "the passengers do not sit at the CG: their weight has its own lever arm about the rear axle.",
+        ),
+        (
+            per_wheel(body + 2 * mass * (lt + behind)),
+            "the passengers' lever arm about the rear axle: they sit behind the CG, not ahead of it.",
+        ),
+        (per_wheel(body + mass * (lt - behind)), "there are two passengers."),
+        (
+            per_wheel(body + 4 * mass * (lt - behind)),
+            "each axle has two wheels: the passengers' share too is split between them.",
+        ),
+        (
+            per_wheel(car.mass * ld + 2 * mass * (ld + behind)),
+            "the front wheels carry m_v l_t / L of the body: the OTHER axle's lever arm.",
+        ),
+        (expected / G, "a load is a force in newtons, not a mass in kilograms: multiply by g."),
+    ]
+    return judged(answer, expected, "N", 0.003, slips)
 
 
 def smallest_contact_force(data, answer):
