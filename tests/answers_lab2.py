@@ -33,6 +33,42 @@ def two_dof_nodes(car) -> tuple[float, float]:
     return tuple(beta / (alpha - w2) for w2 in ((alpha + gamma) / 2 - root, (alpha + gamma) / 2 + root))
 
 
+def axle_rates(car, series: bool = True) -> tuple[float, float]:
+    """The front and rear axle rates [N/m]: two wheels, each spring and tyre in series (``series=False``: springs only)."""
+    return tuple(
+        2
+        * (
+            a.spring_stiffness * a.tire_stiffness / (a.spring_stiffness + a.tire_stiffness)
+            if series
+            else a.spring_stiffness
+        )
+        for a in (car.front, car.rear)
+    )
+
+
+def target_node(data) -> float:
+    """Exercise 1's x* [m, + forward]: the drawn offset beyond (+) or inside (-) the axle on the spring centre's side
+    (the side of the sign of K_12 = K_d l_d - K_t l_t, where the lower mode's node always lies)."""
+    car = data.vehicle
+    offset = data.pick("lab2 node offset from the axle [m]", -0.45, 0.45, 0.30)
+    front, rear = axle_rates(car)
+    ahead = front * car.front.cg_distance - rear * car.rear.cg_distance > 0
+    return car.front.cg_distance + offset if ahead else -(car.rear.cg_distance + offset)
+
+
+def inertia_for_node(car, node: float, series: bool = True) -> float:
+    """The pitch inertia [kg m^2] for which ``node`` is a node of a body mode of the 2-DOF model, by hand.
+
+    Mode shape y_v = -x theta: row 1 of K q = omega^2 M q gives omega^2 = (K_11 x - K_12) / (m_v x), row 2
+    J_v = (K_22 - K_12 x) / omega^2.
+    """
+    front, rear = axle_rates(car, series)
+    a, b = car.front.cg_distance, car.rear.cg_distance
+    k11, k12, k22 = front + rear, front * a - rear * b, front * a**2 + rear * b**2
+    omega2 = (k11 * node - k12) / (car.mass * node)
+    return (k22 - k12 * node) / omega2
+
+
 def answers(student: str) -> dict[str, float]:
     data = student_data(student)
     car = data.vehicle
@@ -40,18 +76,26 @@ def answers(student: str) -> dict[str, float]:
     front_sprung = car.mass * rear.cg_distance / wheelbase / 2
     target = data.pick("lab2 target ride frequency [Hz]", 1.00, 1.30, 0.01)
     rate = (2 * math.pi * target) ** 2 * front_sprung  # the ride rate the target needs [N/m]
+    hop = data.pick("lab2 target wheel-hop frequency [Hz]", 8.0, 12.0, 0.1)
     return {
-        "q1": two_dof_nodes(car)[0],
+        "q1": inertia_for_node(car, target_node(data)),
         "q2": car.mass * front.cg_distance * rear.cg_distance,
         "q3": rate * front.tire_stiffness / (front.tire_stiffness - rate),  # spring in series with the tyre gives it
-        "q4": math.sqrt((front.spring_stiffness + front.tire_stiffness) / front.unsprung_mass) / (2 * math.pi),
+        "q4": (2 * math.pi * hop) ** 2 * front.unsprung_mass - front.spring_stiffness,  # k_t = omega^2 m_u - k_s
     }
 
 
 # (question, factor applied to the right answer, words the feedback must hold)
+def _sign_slip(student: str) -> float:
+    """J_v(-x*) / J_v(x*) for ``student``: the factor that hands in x* with the wrong sign."""
+    data = student_data(student)
+    node = target_node(data)
+    return inertia_for_node(data.vehicle, -node) / inertia_for_node(data.vehicle, node)
+
+
 SLIPS = [
-    ("q1", -1, "the sign"),
+    ("q1", _sign_slip("slips"), "the sign"),
     ("q2", 1.1, "none of the usual slips"),
     ("q3", 1e-3, "newtons or kilonewtons?"),
-    ("q4", 0.5, "per wheel or per axle?"),
+    ("q4", 2.0, "per wheel or per axle?"),
 ]

@@ -244,9 +244,15 @@ def test_lab3_summary_peaks_near_the_modes_and_the_quarter_car_at_resonance():
     """Reading pass: the in-phase body peaks are near, not on, the natural frequencies; sqrt(1+4 zeta^2)/(2 zeta) is the
     transmissibility at r = 1, the peak (below r = 1) at most 3 % higher for zeta <= 0.3."""
     text = _cell(3, "lab3-21")
-    peaks = vdm.frequency_response(PAPER, F, "in_phase").peaks("body")[:2]
+    cell = np.linspace(0.05, 20, 2000)  # the grid of the lab's first cell after the Theory (lab3-04)
+    assert "f = np.linspace(0.05, 20, 2000)" in _source(3, "lab3-04")
+    printed = np.round(vdm.frequency_response(PAPER, cell, "in_phase").peaks("body")[:2], 2)
+    peaks = vdm.frequency_response(PAPER, np.linspace(0.05, 20, 200_001), "in_phase").peaks("body")[:2]
     natural = vdm.modal_analysis(PAPER).natural_frequency_hz[:2]
-    assert f"{peaks[0]:.2f} and {peaks[1]:.2f} Hz against {natural[0]:.3f} and {natural[1]:.3f} Hz" in text
+    assert (
+        f"prints them at {printed[0]:.2f} and {printed[1]:.2f} Hz (its grid points; {peaks[0]:.3f} and {peaks[1]:.3f} Hz"
+        f" on a fine grid) against {natural[0]:.3f} and {natural[1]:.3f} Hz" in text
+    )
     assert abs(peaks / natural - 1).max() < 0.015
     r = np.linspace(0.5, 1.5, 200_001)
     for zeta in np.linspace(0.02, 0.3, 15):
@@ -638,8 +644,9 @@ def test_lab5_lift_off_is_graded_on_the_load_ratio_it_implies():
 
 
 # ---- Lab 2 (issue 28, Deliver 4) ----
-# Exercise 1 the 2-DOF node by hand, Exercise 3 the spring for a per-student ride frequency, every tolerance stated
-# and checked against its key, the written part's claims.
+# Exercise 1 the pitch inertia for a per-student node of the 2-DOF model, Exercise 3 the spring for a per-student ride
+# frequency, Exercise 4 the tyre for a per-student wheel-hop frequency, every tolerance stated and checked against its
+# key, the written part's claims.
 
 LAB23_STUDENTS = [f"s{k:03d}" for k in range(200)]
 
@@ -660,8 +667,8 @@ def _massless_and_undamped(car):
     )
 
 
-def _round_every_step(car, figures: int) -> float:
-    """Exercise 1's closed form worked with every intermediate value rounded to ``figures`` significant figures."""
+def _round_every_step(car, node: float, figures: int) -> float:
+    """Exercise 1's two rows worked with every intermediate value rounded to ``figures`` significant figures."""
 
     def r(x):
         return float(f"{x:.{figures - 1}e}")
@@ -670,11 +677,20 @@ def _round_every_step(car, figures: int) -> float:
         r(2 * r(a.spring_stiffness * a.tire_stiffness / (a.spring_stiffness + a.tire_stiffness)))
         for a in (car.front, car.rear)
     ]
-    a, b, m, inertia = car.front.cg_distance, car.rear.cg_distance, car.mass, car.pitch_inertia
-    alpha, beta = r((rates[0] + rates[1]) / m), r((rates[0] * a - rates[1] * b) / m)
-    gamma = r((rates[0] * a**2 + rates[1] * b**2) / inertia)
-    lower = r((alpha + gamma) / 2 - r(np.sqrt(r(((alpha - gamma) / 2) ** 2 + r(beta**2 * m / inertia)))))
-    return beta / (alpha - lower) if alpha != lower else np.inf
+    a, b, m = car.front.cg_distance, car.rear.cg_distance, car.mass
+    k11, k12 = r(rates[0] + rates[1]), r(r(rates[0] * a) - r(rates[1] * b))
+    k22 = r(r(rates[0] * a**2) + r(rates[1] * b**2))
+    omega2 = r(r(r(k11 * node) - k12) / r(m * node))
+    return r(r(k22 - r(k12 * node)) / omega2)
+
+
+def _lab2_exercise_1(student: str):
+    """A student's data, x*, the hand J_v (tests/answers_lab2.py) and the car with that J_v."""
+    answers_lab2 = _lab23_answers(2)
+    data = student_data(student)
+    node = answers_lab2.target_node(data)
+    inertia = answers_lab2.inertia_for_node(data.vehicle, node)
+    return data, node, inertia, dataclasses.replace(data.vehicle, pitch_inertia=inertia)
 
 
 def test_lab2_the_two_dof_node_by_hand_is_vdms_model_with_massless_wheels_and_no_dampers():
@@ -698,48 +714,121 @@ def test_lab2_the_two_dof_node_by_hand_is_vdms_model_with_massless_wheels_and_no
         assert two_dof_nodes(halved) == pytest.approx(nodes, rel=1e-9)
 
 
-def test_lab2_exercise_1_tolerance_and_its_comparison_with_vdms_node_are_computed():
-    """Exercise 1's text: within 0.5 %, four-figure working gets there for most cars, the node moves up to hundreds of
-    times faster than the springs, vdm's 4-DOF node within 0.1 % for about half the cars, 1 % for four in five, tens of %
-    at most; and the key names the sign, the higher mode, the springs without tyres and vdm's node where told apart."""
-    text = _cell(2, "lab2-11")
-    assert "Graded within 0.5 %" in text and "working to four significant figures gets within it for most cars" in text
-    assert "up to hundreds of times faster than the springs" in text
-    assert "for about half of the students' cars the two agree within 0.1 %, for four in five within 1 %" in text
-    assert "by up to tens of %" in text
-    key = _keys(2)["lab2-q1-test"]
-    two_dof_nodes = _lab23_answers(2).two_dof_nodes
-    gaps, sensitivity, rounded = [], [], []
+def test_lab2_the_lower_modes_node_is_on_the_spring_centres_side_whatever_the_inertia():
+    """Theory: x = K_12 / (K_11 - m_v omega^2) and omega_1^2 < K_11 / m_v, so the lower mode's node has the sign of K_12
+    (the spring centre K_12 / K_11 ahead of the CG), for the students' cars at their own J_v and from 0.3 to 3 m_v l_d l_t."""
+    text = _cell(2, "lab2-01")
+    assert "lower mode's node is always on the side of the CG where the spring centre is" in text
+    answers_lab2 = _lab23_answers(2)
     for student in LAB23_STUDENTS:
-        data = student_data(student)
+        car = student_data(student).vehicle
+        front, rear = answers_lab2.axle_rates(car)
+        k12 = front * car.front.cg_distance - rear * car.rear.cg_distance
+        unit = car.mass * car.front.cg_distance * car.rear.cg_distance
+        for inertia in (car.pitch_inertia, 0.3 * unit, unit * 1.01, 3 * unit):
+            lower = answers_lab2.two_dof_nodes(dataclasses.replace(car, pitch_inertia=inertia))[0]
+            assert np.sign(lower) == np.sign(k12), (student, inertia)
+
+
+def test_lab2_exercise_1_the_inertia_puts_the_lower_modes_node_at_x_star_for_600_students():
+    """Exercise 1: x* drawn as the lab prints it (0.15 or 0.45 m beyond or inside the axle on the spring centre's side);
+    the hand J_v (tests/answers_lab2.py) is positive, realistic (DI 0.73-1.46), makes x* the LOWER mode's node (scipy's
+    eigensolver and vdm's massless-wheel limit), equals the key's root search, passes the key, and four-figure working is
+    within the stated 0.2 % (the key's 0.16 %); rates per wheel leave J_v where it is."""
+    source = _source(2, "lab2-11a")
+    assert 'data.pick("lab2 node offset from the axle [m]", -0.45, 0.45, 0.30)' in source
+    text = _cell(2, "lab2-11")
+    assert "0.15 or 0.45 m beyond or inside the axle there" in text
+    assert "Graded within 0.5 %" in text and "four significant figures at every step is within 0.2 %" in text
+    assert "within 0.16 %" in _keys(2)["lab2-q1-test"].__doc__
+    offsets, key, indices, rounded = set(), _keys(2)["lab2-q1-test"], [], []
+    for k in range(600):
+        data, node, inertia, design = _lab2_exercise_1(f"s{k:03d}")
         car = data.vehicle
-        lower, higher = two_dof_nodes(car)
-        gaps.append(abs(vdm.modal_analysis(car).node_position[0] / lower - 1))
-        rounded.append(abs(_round_every_step(car, 4) / lower - 1))
-        for axle in ("front", "rear"):
-            stiffer = getattr(car, axle)
-            stiffer = dataclasses.replace(stiffer, spring_stiffness=stiffer.spring_stiffness * (1 + 1e-6))
-            sensitivity.append(abs(two_dof_nodes(dataclasses.replace(car, **{axle: stiffer}))[0] / lower - 1) / 1e-6)
-        assert key(data, lower)[0], student
-        assert "the sign" in key(data, -lower)[1]
-        if abs(higher / -lower - 1) > 0.011:  # |x_1| near k puts x_2 = -k^2 / x_1 near -x_1: then "the sign" is named
-            assert "higher body mode" in key(data, higher)[1], student
-        springs = dataclasses.replace(
-            car,
-            front=dataclasses.replace(car.front, tire_stiffness=1e15),
-            rear=dataclasses.replace(car.rear, tire_stiffness=1e15),
+        offsets.add(data.pick("lab2 node offset from the axle [m]", -0.45, 0.45, 0.30))
+        axle = car.front.cg_distance if node > 0 else car.rear.cg_distance
+        assert abs(abs(node) - axle) in (pytest.approx(0.15), pytest.approx(0.45))
+        indices.append(inertia / (car.mass * car.front.cg_distance * car.rear.cg_distance))
+        lower, higher = _lab23_answers(2).two_dof_nodes(design)
+        assert lower == pytest.approx(node, rel=1e-9) and higher != pytest.approx(node, rel=1e-3)
+        assert key(data, inertia)[0] and key(data, inertia * 1.004)[0] and not key(data, inertia * 1.006)[0]
+        rounded.append(abs(_round_every_step(car, node, 4) / inertia - 1))
+        if k % 20 == 0:
+            assert vdm.modal_analysis(_massless_and_undamped(design)).node_position[0] == pytest.approx(node, rel=1e-5)
+            halved = dataclasses.replace(
+                car,
+                front=dataclasses.replace(
+                    car.front,
+                    spring_stiffness=car.front.spring_stiffness / 2,
+                    tire_stiffness=car.front.tire_stiffness / 2,
+                ),
+                rear=dataclasses.replace(
+                    car.rear, spring_stiffness=car.rear.spring_stiffness / 2, tire_stiffness=car.rear.tire_stiffness / 2
+                ),
+            )
+            assert _lab23_answers(2).inertia_for_node(halved, node) == pytest.approx(inertia, rel=1e-12)
+    assert offsets == {-0.45, -0.15, 0.15, 0.45}
+    assert 0.73 < min(indices) and max(indices) < 1.46
+    assert 0.0015 < max(rounded) < 0.0016
+
+
+def test_lab2_exercise_1_vdms_4dof_node_with_that_inertia_and_the_slips_the_key_names():
+    """Exercise 1's comparison: vdm's 4-DOF node of the car with the hand J_v within 0.1 % of x* for about half the
+    students, within 0.5 % for three in four, at most 53 % off (a car whose spring centre lies within 3 cm of the CG);
+    the key's docstring: a root search on vdm's node within 0.5 % for about nine in ten, the tyre-less J_v within 5 % and
+    not told apart for three in five, m_v l_d l_t within 0.5 % for about one car in twenty (spring centre within 4 cm);
+    and the key names the sign (which is the higher mode's node at -x*), the springs without tyres, Exercise 2's
+    m_v l_d l_t and vdm's 4-DOF node wherever they are told apart."""
+    text = _cell(2, "lab2-11")
+    assert "within 0.1 % of $x^*$ for about half of the students' cars and within 0.5 % for three in four" in text
+    assert "up to 53 % off for a car whose spring centre lies within 3 cm of the CG" in text
+    doc = " ".join(_keys(2)["lab2-q1-test"].__doc__.split())
+    assert "at most 5 %, and for about three cars in five by less than the tolerance" in doc
+    assert "within 4 cm of the CG, about one in twenty" in doc and "within 0.5 % for about nine cars in ten" in doc
+    answers_lab2, key = _lab23_answers(2), _keys(2)["lab2-q1-test"]
+    gaps, centres, springs, unit_near, searched, named = [], [], [], [], [], []
+    for k in range(600):
+        data, node, inertia, design = _lab2_exercise_1(f"s{k:03d}")
+        car = data.vehicle
+        front, rear = answers_lab2.axle_rates(car)
+        centre = (front * car.front.cg_distance - rear * car.rear.cg_distance) / (front + rear)
+        gaps.append(abs(vdm.modal_analysis(design).node_position[0] / node - 1))
+        centres.append(abs(centre))
+        sign = answers_lab2.inertia_for_node(car, -node)  # -x* is then the HIGHER mode's node
+        assert sign > 0 and answers_lab2.two_dof_nodes(dataclasses.replace(car, pitch_inertia=sign))[1] == (
+            pytest.approx(-node, rel=1e-9)
         )
-        springs_only = two_dof_nodes(springs)[0]
-        if abs(springs_only / lower - 1) > 0.011:
-            assert "in series" in key(data, springs_only)[1], student
-        if gaps[-1] > 0.011:
-            assert "4-DOF node" in key(data, vdm.modal_analysis(car).node_position[0])[1], student
-    gaps, rounded = np.array(gaps), np.array(rounded)
-    assert 0.4 < np.mean(gaps < 1e-3) < 0.6 and 0.75 < np.mean(gaps < 1e-2) < 0.85
-    assert 0.65 < np.mean(gaps < 5e-3) < 0.8  # the key's docstring: vdm's 4-DOF node passes for about seven in ten
-    assert 0.1 < gaps.max() < 10
-    assert 100 < max(sensitivity) < 1000
-    assert np.mean(rounded < 0.005) > 0.85
+        slips = {
+            "the sign": sign,
+            "in series": answers_lab2.inertia_for_node(car, node, series=False),
+            "DI = 1": car.mass * car.front.cg_distance * car.rear.cg_distance,
+        }
+        springs.append(abs(slips["in series"] / inertia - 1))
+        unit_near.append(abs(slips["DI = 1"] / inertia - 1) < 0.005)
+        if unit_near[-1]:
+            assert abs(centre) < 0.04, k
+        if k % 3 == 0:
+            slips["4-DOF node"] = scipy.optimize.brentq(
+                lambda j, car=car, node=node: (
+                    vdm.modal_analysis(dataclasses.replace(car, pitch_inertia=j)).node_position[0] - node
+                ),
+                0.8 * inertia,
+                1.25 * inertia,
+                xtol=1e-6,
+            )
+            searched.append(abs(slips["4-DOF node"] / inertia - 1))
+        for words, value in slips.items():
+            if abs(value / inertia - 1) > 0.011:  # told apart from the answer: a slip is named, most often this one
+                message = key(data, value)[1]
+                assert message.startswith("not right: ") and "none of the usual slips" not in message, (k, words)
+                named.append(words in message)
+    gaps, springs, searched = np.array(gaps), np.array(springs), np.array(searched)
+    assert 0.45 < np.mean(gaps < 1e-3) < 0.6 and 0.7 < np.mean(gaps < 5e-3) < 0.8
+    assert 0.52 < gaps.max() < 0.53 and centres[int(np.argmax(gaps))] < 0.03
+    assert 0.85 < np.mean(searched < 5e-3) < 0.95
+    assert 0.04 < springs.max() < 0.05 and 0.55 < np.mean(springs < 5e-3) < 0.65
+    assert 0.04 < np.mean(unit_near) < 0.06
+    assert np.mean(named) > 0.95
 
 
 def test_lab2_exercise_3_the_spring_gives_the_target_through_vdm_and_the_slips_are_named():
@@ -777,22 +866,57 @@ def test_lab2_exercise_3_the_spring_gives_the_target_through_vdm_and_the_slips_a
     assert len(targets) > 10
 
 
-def test_lab2_exercise_4_the_coupled_wheel_hop_mode_is_the_body_held_within_a_tenth_of_a_percent():
-    """Exercise 4's comparison: vdm's coupled front wheel-hop mode within 0.1 % of sqrt((k_s + k_t) / m_d) / 2 pi, with
-    98.9 % or more of that mode's kinetic energy in the front wheel, for 1000 students' cars; the 0.2 % tolerance is stated."""
+def _four_figures(x: float) -> float:
+    return float(f"{x:.3e}")
+
+
+def test_lab2_exercise_4_the_tyre_gives_the_target_wheel_hop_and_the_slips_are_named():
+    """Exercise 4: the target drawn per student in 8-12 Hz gives a tyre of 104-272 kN/m for 600 students; with the hand
+    tyre (tests/answers_lab2.py) vdm's front wheel hop with the body held is the target, the coupled mode within 0.14 %
+    with 99.5 % or more of its kinetic energy in the front wheel; the tyre moves at most 2.43 times as fast as f,
+    four-figure working within 0.06 %, the nearest slip at least 4.5 % off; the key names the spring left out, Hz for rad/s, the
+    40 kg wheel, per axle and kN."""
     text = _exercise(2, 4)
+    assert "Graded within 0.5 %" in text and "at most 2.43 times as fast as the frequency" in text
     assert (
-        "Graded within 0.2 %" in text
-        and "agree within 0.1 %" in text
-        and "98.9 % or more of its kinetic energy" in text
+        "four-figure working is within 0.06 %" in text
+        and "within 0.14 % of your target (600 student cars checked)" in text
     )
-    for student in (f"s{k:03d}" for k in range(1, 1001)):
-        car = student_data(student).vehicle
-        modes = vdm.modal_analysis(car)
+    assert "99.5 % or more of its kinetic energy is the front wheel's" in text
+    assert 'data.pick("lab2 target wheel-hop frequency [Hz]", 8.0, 12.0, 0.1)' in _source(2, "lab2-20a")
+    doc = " ".join(_keys(2)["lab2-q4-test"].__doc__.split())
+    assert "<= 2.43 times as fast as f" in doc and "within 0.06 %" in doc and ">= 4.5 % off" in doc
+    key = _keys(2)["lab2-q4-test"]
+    tyres, speeds, rounding, nearest, coupled, energy, targets = [], [], [], [], [], [], set()
+    for k in range(600):
+        data = student_data(f"s{k:03d}")
+        car, front = data.vehicle, data.vehicle.front
+        target = data.pick("lab2 target wheel-hop frequency [Hz]", 8.0, 12.0, 0.1)
+        targets.add(target)
+        tyre = _lab23_answers(2).answers(f"s{k:03d}")["q4"]
+        tyres.append(tyre)
+        speeds.append(2 * (tyre + front.spring_stiffness) / tyre)  # d ln k_t / d ln f
+        nearest.append(front.spring_stiffness / tyre)
+        omega2 = _four_figures(_four_figures(_four_figures(2 * np.pi) * target) ** 2)  # 2 pi, omega, omega^2
+        rounding.append(abs((_four_figures(omega2 * front.unsprung_mass) - front.spring_stiffness) / tyre - 1))
+        tyred = dataclasses.replace(car, front=dataclasses.replace(front, tire_stiffness=tyre))
+        modes = vdm.modal_analysis(tyred)
         hop = modes.mode("front wheel hop")
-        held = np.sqrt((car.front.spring_stiffness + car.front.tire_stiffness) / car.front.unsprung_mass) / (2 * np.pi)
-        assert modes.natural_frequency_hz[hop] == pytest.approx(held, rel=1e-3), student
-        assert modes.energy_fraction[2, hop] >= 0.989, student
+        coupled.append(abs(modes.natural_frequency_hz[hop] / target - 1))
+        energy.append(modes.energy_fraction[2, hop])
+        if k % 20 == 0:
+            held = vdm.modal_analysis(dataclasses.replace(tyred, mass=1e9, pitch_inertia=1e9))
+            assert held.natural_frequency_hz[held.mode("front wheel hop")] == pytest.approx(target, rel=1e-5)
+            omega = 2 * np.pi * target
+            assert key(data, tyre)[0]
+            assert "BOTH springs" in key(data, omega**2 * front.unsprung_mass)[1]
+            assert "hertz or radians" in key(data, target**2 * front.unsprung_mass - front.spring_stiffness)[1]
+            assert "Table I prints 40 kg" in key(data, omega**2 * 40 - front.spring_stiffness)[1]
+            assert "per wheel or per axle" in key(data, 2 * tyre)[1]
+            assert "newtons or kilonewtons" in key(data, tyre / 1000)[1]
+    assert 104e3 < min(tyres) and max(tyres) < 272e3 and len(targets) > 30
+    assert 2.42 < max(speeds) < 2.43 and max(rounding) < 6e-4 and 0.045 < min(nearest) < 0.047
+    assert max(coupled) < 0.0014 and min(energy) >= 0.995
 
 
 def test_lab2_written_part_at_di_one_a_front_bump_leaves_the_rear_end_still():
@@ -851,7 +975,7 @@ LAB23_TOLERANCES = {  # (lab, question): the relative tolerance each exercise st
     (2, "q1"): 0.005,
     (2, "q2"): 0.005,
     (2, "q3"): 0.005,
-    (2, "q4"): 0.002,
+    (2, "q4"): 0.005,
     (3, "q1"): 0.002,
     (3, "q2"): 0.0002,
     (3, "q3"): 0.01,
@@ -891,6 +1015,29 @@ def test_lab3_exercise_1_tells_mode_2_apart():
     data = student_data("s001")
     f2 = vdm.modal_analysis(data.vehicle).natural_frequency_hz[1]
     assert "mode 2's frequency" in _keys(3)["lab3-q1-test"](data, 3.6 * 2 * f2 * data.vehicle.wheelbase)[1]
+
+
+def test_lab3_exercise_1_asks_for_the_natural_frequency_and_names_the_damped_one():
+    """Exercise 1 says mode 1's natural frequency (natural_frequency_hz); the damped one lies 0.03-0.36 % below it over
+    600 students (the key's docstring), more than 0.2 % for about one in six: there the key names it; the speed has no
+    per-wheel slip (per_wheel=False: x 2 is the in-phase slip, x sqrt 2 nothing)."""
+    assert "**mode 1's natural frequency** (`natural_frequency_hz`, not the damped one)" in _cell(3, "lab3-09")
+    key = _keys(3)["lab3-q1-test"]
+    doc = " ".join(key.__doc__.split())
+    assert "0.03-0.36 % below it over 600 students' cars" in doc and "about one car in six" in doc
+    gaps = []
+    for k in range(600):
+        data = student_data(f"s{k:03d}")
+        modes = vdm.modal_analysis(data.vehicle)
+        gaps.append(1 - modes.damped_frequency_hz[0] / modes.natural_frequency_hz[0])
+        damped = 3.6 * 2 * modes.damped_frequency_hz[0] * data.vehicle.wheelbase
+        right = 3.6 * 2 * modes.natural_frequency_hz[0] * data.vehicle.wheelbase
+        assert key(data, right)[0] and key(data, right * (1 - 0.00083))[0]  # three decimals of f_1 >= 0.6 Hz pass
+        if gaps[-1] > 0.002:
+            assert "mode 1's damped frequency" in key(data, damped)[1], k
+        assert "per wheel or per axle" not in key(data, right * np.sqrt(2))[1]
+    gaps = np.array(gaps)
+    assert 0.00025 < gaps.min() < 0.00035 and 0.0035 < gaps.max() < 0.0037 and 0.12 < np.mean(gaps > 0.002) < 0.2
 
 
 def test_lab3_exercise_2_a_thousandth_of_a_hertz_finds_the_peak_to_six_thousandths_of_a_percent():
@@ -938,7 +1085,13 @@ def test_lab3_written_part_anti_phase_input_bounces_only_a_coupled_car():
     """The model answer: a car symmetric about its CG does not bounce under anti-phase input; the paper's car (K_12 =
     -15.3 kN/rad) bounces 5.7 m/m at mode 1's frequency, and every student's car (lever arms unequal) bounces too."""
     text = _cell(3, "lab3-20b")
-    assert "$K_{12} = -15.3$ kN/rad" in text and "5.7 m/m of bounce at 0.91 Hz" in text
+    cell = np.linspace(0.05, 20, 2000)  # the grid of the cell the model answer quotes (lab3-04), and what it prints
+    k = np.argmin(abs(cell - vdm.modal_analysis(PAPER).natural_frequency_hz[0]))
+    printed = abs(vdm.frequency_response(PAPER, cell, "anti_phase").get("body")[k])
+    assert "bounce under ANTI-phase input {abs(anti_phase.get('body')[k]):.2f} m/m" in _source(3, "lab3-04")
+    assert "$K_{12} = -15.3$ kN/rad" in text
+    assert f"{printed:.2f} m/m of bounce at {cell[k]:.2f} Hz in that cell" in text
+    assert f"nearest mode 1's frequency, {cell[k]:.3f} Hz)" in text
     half = PAPER.wheelbase / 2
     symmetric = dataclasses.replace(
         PAPER,
@@ -953,8 +1106,8 @@ def test_lab3_written_part_anti_phase_input_bounces_only_a_coupled_car():
     f1 = vdm.modal_analysis(PAPER).natural_frequency_hz[0]
     assert f"{f1:.2f}" == "0.91"
     assert abs(vdm.frequency_response(PAPER, np.array([f1]), "anti_phase").get("body")[0]) == pytest.approx(
-        5.7, abs=0.05
-    )
+        5.68, abs=0.005
+    )  # the worked notebook's 5.68 m/m at f_1 itself
     for student in LAB23_STUDENTS[:24]:
         car = student_data(student).vehicle
         assert car.front.cg_distance < car.rear.cg_distance
@@ -1154,7 +1307,8 @@ def test_lab6_tool_exercises_say_with_vdm_and_are_graded_as_stated():
     data = student_data("s001")
     for number, value in zip((2, 3, 4), _lab6_answers("s001")):
         text = _exercise(6, number)
-        assert text.startswith(f"**Exercise {number} (2 points), with vdm.**") and text.endswith("Graded within 2 %.")
+        assert text.startswith(f"**Exercise {number} (2 points), with vdm.**")
+        assert text.endswith("Graded within 2 %.") or (number == 3 and "Graded within 2 %: a finer time step" in text)
         key = keys[f"lab6-q{number}-test"]
         assert key(data, 1.015 * value)[0] and not key(data, 1.025 * value)[0]
 
@@ -1425,6 +1579,7 @@ def test_lab5_written_part_model_answer_is_student_s001s_and_the_rubric_names_th
     _, answer = _written_cells(5)
     text = " ".join("".join(answer["source"]).split())
     assert "**Rubric (2 points).**" in text and "for some cars also the road-holding limit" in text
+    assert "Any valid design can earn it" in text and "the comfort limit included" in text
 
     def solution(target):
         best = None
@@ -1448,14 +1603,19 @@ def test_lab5_written_part_model_answer_is_student_s001s_and_the_rubric_names_th
     checks = {c.label: c for c in target.checks(SPRING_SCALES[i], DAMPER_SCALES[j])}
     as_is = {c.label: c for c in target.checks(1.0, 1.0)}
     softer = target.grid.measures(i - 1, j)
+    sag = re.search(r"static sag (\d+) mm", checks["front ride frequency"].rule).group(1)  # as the check prints it
+    comfort_limit = (1 + target.comfort_margin) * target.best_comfort
     quoted = [
-        f"springs ×{SPRING_SCALES[i]:.2f} and dampers ×{DAMPER_SCALES[j]:.2f}",
-        f"front ride frequency is {checks['front ride frequency'].value:.2f} Hz",
-        f"(sag {1000 * vdm.static_deflection(scaled_design(data.vehicle, SPRING_SCALES[i], 1)).front_spring:.0f} mm)",
+        f"springs ×{SPRING_SCALES[i]:.3f} and dampers ×{DAMPER_SCALES[j]:.3f} (the map's ×{SPRING_SCALES[i]:.2f} and "
+        f"×{DAMPER_SCALES[j]:.2f})",
+        f"its check gives {checks['front ride frequency'].value:.2f} Hz against the 1.0 Hz floor (sag {sag} mm), "
+        f"{100 * (checks['front ride frequency'].value - 1):.1f} % above it",
+        f"a_w {comfort:.3f} m/s² is {100 * (1 - comfort / comfort_limit):.1f} % inside the comfort limit "
+        f"({comfort_limit:.3f})",
         f"(×{SPRING_SCALES[i - 1]:.2f}, a_w {softer.comfort:.3f} m/s²)",
         f"tyre-load ({checks['RMS dynamic tyre load / static load'].value:.3f} against 0.35)",
         f"travel ({checks['3-sigma suspension travel'].value:.1f} against 100 mm)",
-        f"a_w {comfort:.3f} m/s² against {as_is['comfort a_w'].value:.3f} for my car as it is",
+        f"a_w {comfort:.3f} against {as_is['comfort a_w'].value:.3f} m/s², whose springs",
         f"(front {as_is['front ride frequency'].value:.3f} Hz, sag {1000 * vdm.static_deflection(data.vehicle).front_spring:.0f} mm)",
         f"{100 * (SPRING_SCALES[i] - 1):.0f} % stiffer springs cost {100 * (comfort / as_is['comfort a_w'].value - 1):.0f} % in a_w",
     ]
@@ -1474,3 +1634,175 @@ def test_lab5_written_part_model_answer_is_student_s001s_and_the_rubric_names_th
         lighter = {c.label for c in target.checks(SPRING_SCALES[i], DAMPER_SCALES[j - 1]) if not c.meets}
         assert softer & {"front ride frequency", "rear ride frequency"}, student
         assert lighter <= {"RMS dynamic tyre load / static load"}, student
+
+
+# ---- Labs 2-6: the lecturer's review (issue 28, Deliver 4) ----
+# Per-wheel slips left out where no wheels count, the SLIPS of tests/answers_labN.py still named, Lab 4's Exercise 3
+# label and the written rubric's case of a spacing between the widths, Lab 5's written part for any valid design and
+# the check in the design cell, Lab 5's worked eq. 6, Lab 6's bump-stop tolerance.
+
+PER_WHEEL_FREE = [(2, "q2"), (3, "q1"), (4, "q1"), (4, "q2"), (4, "q3"), (4, "q4"), (5, "q1"), (6, "q4")]
+
+
+def _review_answers(lab: int):
+    import answers_lab2
+    import answers_lab3
+    import answers_lab4
+    import answers_lab5
+    import answers_lab6
+
+    return {2: answers_lab2, 3: answers_lab3, 4: answers_lab4, 5: answers_lab5, 6: answers_lab6}[lab]
+
+
+@functools.cache
+def _review_right(lab: int, student: str) -> dict:
+    return _review_answers(lab).answers(student)
+
+
+@pytest.mark.parametrize(("lab", "question"), PER_WHEEL_FREE)
+def test_lab2_to_lab6_review_no_per_wheel_hint_where_the_count_of_wheels_cannot_matter(lab, question):
+    """The keys pass per_wheel=False there: x 2, x 1/2, x sqrt 2 and x 1/sqrt 2 of the right answer never get the
+    "per wheel or per axle?" hint (Lab 4's A^2 for A^2 / 2, x sqrt 2, keeps its own)."""
+    key = _keys(lab)[f"lab{lab}-{question}-test"]
+    data = student_data("s001")
+    right = _review_right(lab, "s001")[question]
+    for factor in (2.0, 0.5, np.sqrt(2), 1 / np.sqrt(2)):
+        message = key(data, factor * right)[1]
+        assert not key(data, factor * right)[0] and "per wheel or per axle" not in message, (factor, message)
+    if (lab, question) == (4, "q1"):
+        assert "A^2 / 2" in key(data, np.sqrt(2) * right)[1]
+
+
+@pytest.mark.parametrize("lab", [2, 3, 4, 5, 6])
+def test_lab2_to_lab6_review_every_slip_of_the_grading_tests_is_one_the_key_names(lab):
+    """tests/answers_labN.py's SLIPS, handed in for the grading tests' student "slips": wrong, with those words."""
+    module, keys, data = _review_answers(lab), _keys(lab), student_data("slips")
+    right = _review_right(lab, "slips")
+    for question, factor, words in module.SLIPS:
+        verdict_ = keys[f"lab{lab}-{question}-test"](data, factor * right[question])
+        assert not verdict_[0] and words in verdict_[1], (question, factor, words, verdict_)
+        if (lab, question) in PER_WHEEL_FREE:
+            assert words != "per wheel or per axle?", question
+
+
+def test_lab_review_lab4_exercise_3_is_labelled_as_lab3_exercise_1():
+    """f_1 with vdm, the wavelength by hand, as Lab 3's Exercise 1 is labelled; the exercises' intro says so."""
+    assert _exercise(4, 3).startswith("**Exercise 3 (2 points, mode 1's frequency with vdm, the wavelength by hand).**")
+    assert "**Exercise 1 (2 points, mode 1's frequency with vdm, the speed by hand).**" in _cell(3, "lab3-09")
+    assert "Exercise 3 takes mode 1's frequency **with vdm** and the rest **by hand**" in _cell(4, "lab4-11")
+
+
+def test_lab_review_lab4_rubric_rules_a_spacing_between_the_two_widths():
+    """The rubric (source and worked notebook) rules the case of a spacing V / L_p between the two widths 2 zeta f_n:
+    about one student in seven (600 ids); a mode whose width exceeds the spacing has a harmonic in its half-power band
+    f_n (1 +- zeta) at every speed where it does (a sweep over 36-108 km/h), and the narrower one's band is empty at some
+    speed."""
+    _, answer = _written_cells(4)
+    text = " ".join("".join(answer["source"]).split())
+    worked = json.loads((SOURCES.parent / "worked" / "lab4_worked.ipynb").read_text(encoding="utf-8"))
+    rubric = " ".join("".join(next(c for c in worked["cells"] if c["id"] == "lab4-worked-18")["source"]).split())
+    rule = (
+        "where the spacing lies between the two widths (about one student in seven), the point needs both comparisons, "
+        "wider than one mode's width and narrower than the other's, naming the modes"
+    )
+    consequence = (
+        "between: the mode whose width exceeds the spacing has a harmonic within its half-power band at every speed, "
+        "the other's resonance can fall between two harmonics"
+    )
+    for words in (rule, consequence):
+        assert words in text and words in rubric, words
+    between, empty_somewhere = [], []
+    track = roads.gillespie()
+    for k in range(600):
+        data = student_data(f"s{k:03d}")
+        modes = vdm.modal_analysis(data.vehicle)
+        widths = 2 * modes.damping_ratio[:2] * modes.natural_frequency_hz[:2]
+        between.append(widths.min() < data.speed / track.length < widths.max())
+        if between[-1] and k < 200:
+            for kmh in np.arange(36.0, 108.1, 1.0):
+                harmonics = track.wavenumber * kmh / 3.6
+                for i in range(2):
+                    f_n, zeta = modes.natural_frequency_hz[i], modes.damping_ratio[i]
+                    inside = np.any((harmonics >= f_n * (1 - zeta)) & (harmonics <= f_n * (1 + zeta)))
+                    if widths[i] > kmh / 3.6 / track.length:
+                        assert inside, (k, kmh, i)
+                    elif i == int(np.argmin(widths)) and not inside:
+                        empty_somewhere.append(k)
+    assert 0.12 < np.mean(between) < 0.16
+    assert len(set(empty_somewhere)) == sum(between[:200])  # every such car's narrower band misses at some speed
+
+
+def test_lab_review_lab5_written_part_any_valid_design_can_earn_both_points():
+    """The question asks for the limit closest to binding, not the one that bound the design; a valid design of s001
+    other than the solution's (springs x1.70, dampers x2.165) has the comfort limit as its closest, as the rubric allows;
+    the solution leaves its check printed in the design cell, and the released cell holds no check."""
+    question, _ = _written_cells(5)
+    asked = " ".join("".join(question["source"]).split())
+    assert "closest to binding for your design" in asked and "bound your design" not in asked
+    assert "what does meeting the limits cost?" in asked
+    assert "target.check(design_spring_scale, design_damper_scale)" in _source(5, "lab5-22")
+    assert "leave the check of your design printed in the design cell" in _cell(5, "lab5-21")
+    released = json.loads((SOURCES.parent.parent / "notebooks" / "labs" / "05_design_trade_offs.ipynb").read_text())
+    (design_cell,) = (c for c in released["cells"] if c["id"] == "lab5-22")
+    assert "target.check" not in "".join(design_cell["source"])
+    from vdm.labs import DAMPER_SCALES, SPRING_SCALES
+
+    data = student_data("s001")
+    target = DesignTarget(data.vehicle, data.speed)
+    low, high = target.ride_frequency_hz
+
+    def margins(spring, damper):
+        out = {}
+        for check in target.checks(spring, damper):
+            if check.unit == "Hz":
+                out[check.label] = min((check.value - low) / low, (high - check.value) / high)
+            elif check.label == "comfort a_w":
+                limit = (1 + target.comfort_margin) * target.best_comfort
+                out[check.label] = (limit - check.value) / limit
+            else:
+                limit = target.max_road_holding if check.unit == "-" else 1000 * target.max_travel
+                out[check.label] = (limit - check.value) / limit
+        return out
+
+    other = margins(SPRING_SCALES[23], DAMPER_SCALES[23])
+    assert f"{SPRING_SCALES[23]:.2f}" == "1.70" and target.met(SPRING_SCALES[23], DAMPER_SCALES[23])
+    assert min(other, key=other.get) == "comfort a_w"
+    solution = margins(SPRING_SCALES[22], DAMPER_SCALES[23])
+    assert min(solution, key=solution.get) == "front ride frequency"
+    assert f"{100 * solution['front ride frequency']:.1f}" == "1.7" and f"{100 * solution['comfort a_w']:.1f}" == "4.8"
+
+
+def test_lab_review_lab5_worked_static_load_cites_the_moment_balance_eq_6():
+    worked = json.loads((SOURCES.parent / "worked" / "lab5_worked.ipynb").read_text(encoding="utf-8"))
+    text = " ".join("".join(next(c for c in worked["cells"] if c["id"] == "lab5-worked-04")["source"]).split())
+    assert "eq. 6's moment balance about the CG at rest, with eq. 5's force balance" in text and "eq. 4" not in text
+
+
+def test_lab_review_lab6_bump_stop_force_a_finer_step_stays_within_the_2_percent():
+    """The key's docstring and the exercise: the worst case, s489 at 108 km/h (3.5 mm into the stop), 690 N at the
+    default step against 700 N at a 16 times finer one (1.45 %); a 4 times finer step moves it at most 1.4 % for the
+    students at 96 km/h and above among s000-s199."""
+    doc = " ".join(_keys(6)["lab6-q3-test"].__doc__.split())
+    assert (
+        "at most 1.45 % from a 16 times finer step's (s489 at 108 km/h: 690 against 700 N, 3.5 mm into the stop)" in doc
+    )
+    assert "a finer time step moves the force by at most 1.5 %, at the highest speeds" in _exercise(6, 3)
+    bump = roads.bump(0.05, 0.5, 5.0)
+
+    def stop_force(data, divide=1):
+        car = data.vehicle
+        stopped = dataclasses.replace(
+            car, front=dataclasses.replace(car.front, bump_stop=vdm.Stop(0.020, 10 * car.front.spring_stiffness))
+        )
+        step = vdm.simulate(stopped, bump, data.speed, 2.0).time[1]
+        response = vdm.simulate(stopped, bump, data.speed, 2.0, dt=step / divide)
+        return response.get("front_stop_force").max(), -response.get("front_suspension_deflection").min() - 0.020
+
+    worst = student_data("s489")
+    (coarse, into), (fine, _) = stop_force(worst), stop_force(worst, 16)
+    assert worst.speed_kmh == 108 and f"{coarse:.0f}/{fine:.0f}/{1000 * into:.1f}" == "690/700/3.5"
+    assert 0.0144 < fine / coarse - 1 < 0.0145
+    for student in (f"s{k:03d}" for k in range(200)):
+        data = student_data(student)
+        if data.speed_kmh >= 96:
+            assert abs(stop_force(data, 4)[0] / stop_force(data)[0] - 1) < 0.014, student

@@ -16,7 +16,9 @@ def antiphase_speed(data, answer):
 
     V = 2 f_1 L (f L / V = 1/2). Tolerance 0.2 %: V is proportional to f_1, which vdm gives to many figures
     (f_1 >= 0.6 Hz to three decimals is within 0.1 %); 0.2 % tells mode 2's frequency apart (at least 1.3 %
-    above mode 1's for the students' cars).
+    above mode 1's for the students' cars). The exercise asks for mode 1's natural frequency; its damped frequency
+    lies 0.03-0.36 % below it over 600 students' cars, so it is named where told apart (more than 0.2 % off, about
+    one car in six) and passes elsewhere. No wheels enter V = 2 f_1 L: the per-wheel unit slips are left out.
     """
     car = data.vehicle
     frequencies = vdm.modal_analysis(car).natural_frequency_hz
@@ -33,7 +35,12 @@ def antiphase_speed(data, answer):
             ),
             (expected / 3, "f L / V = 3/2 is anti-phase too, but a lower speed: the highest is f L / V = 1/2."),
             (3.6 * 2 * frequencies[1] * car.wheelbase, "that is mode 2's frequency; the exercise asks for mode 1."),
+            (
+                3.6 * 2 * vdm.modal_analysis(car).damped_frequency_hz[0] * car.wheelbase,
+                "that is mode 1's damped frequency; the exercise asks for its natural frequency.",
+            ),
         ],
+        per_wheel=False,
     )
 
 

@@ -1,4 +1,8 @@
-"""Answer keys of Lab 4 (roads and ride): the track within a frequency band, wavelength and frequency, a bump ride."""
+"""Answer keys of Lab 4 (roads and ride): the track within a frequency band, wavelength and frequency, a bump ride.
+
+No answer here counts wheels (a road's RMS, a frequency and a wavelength of the road, the body's bounce): every key
+passes ``per_wheel=False``, leaving out the "per wheel or per axle?" unit slips (x 2, x 1/2, x sqrt 2, x 1/sqrt 2);
+Exercise 1's own slip A^2 for A^2 / 2 (x sqrt 2) keeps its hint."""
 
 import math
 
@@ -68,6 +72,7 @@ def profile_rms_in_band(data, answer):
             ],
             0.01,
         ),
+        per_wheel=False,
     )
 
 
@@ -82,6 +87,7 @@ def frequency_of_a_100_m_wave(data, answer):
             (data.speed_kmh / 100.0, "the speed in m/s: f = V / lambda with V in m/s."),
             (100.0 / data.speed, "f = V / lambda, not lambda / V."),
         ],
+        per_wheel=False,
     )
 
 
@@ -101,6 +107,7 @@ def wavelength_at_bounce(data, answer):
             (f1 / data.speed, "lambda = V / f, not f / V."),
             (data.speed / f2, "that is mode 2; the question asks for mode 1 (the lowest natural frequency)."),
         ],
+        per_wheel=False,
     )
 
 
@@ -120,6 +127,7 @@ def bump_peak_bounce(data, answer):
         slips=[
             (paper, "that is the paper's car at 36 km/h: use your car and your speed."),
         ],
+        per_wheel=False,
     )
 
 

@@ -33,6 +33,7 @@ def weighted_acceleration(data, answer):
             (unweighted, "a_w is the Wk-WEIGHTED acceleration at the seat, not the plain RMS at the CG."),
             (at_72, "that is at 72 km/h: use your own speed."),
         ],
+        per_wheel=False,  # a seat's acceleration counts no wheels
     )
 
 

@@ -101,7 +101,14 @@ def smallest_contact_force(data, answer):
 
 
 def bump_stop_force(data, answer):
-    """Exercise 3: the largest front bump-stop force over the 50 mm bump [N]: k_b (|d| - e_b) beyond the clearance."""
+    """Exercise 3: the largest front bump-stop force over the 50 mm bump [N]: k_b (|d| - e_b) beyond the clearance.
+
+    Tolerance 2 %: the key's value is vdm's at the default time step, which the exercise asks for (and the hand check
+    k_b (|d|_max - e_b) reproduces it from the same run). A finer step moves it, most at the highest speeds, where the
+    stop is compressed only a few mm beyond its clearance: over the 600 students' own speeds the default step's force
+    lies at most 1.45 % from a 16 times finer step's (s489 at 108 km/h: 690 against 700 N, 3.5 mm into the stop), and
+    a 4 times finer step moves it at most 1.4 % (also over 36-108 km/h for 30 cars). So 2 % holds for any finer step.
+    """
     car = data.vehicle
     stiffness = 10 * car.front.spring_stiffness
     stopped = dataclasses.replace(car, front=dataclasses.replace(car.front, bump_stop=vdm.Stop(0.020, stiffness)))
@@ -144,6 +151,7 @@ def skyhook_comfort(data, answer):
             (passive, "that is the passive car's a_w; the question asks for the skyhook car."),
             (psd, "that is the passive linear car's a_w from the PSD; the question asks for the skyhook car's ride."),
         ],
+        per_wheel=False,  # a seat's acceleration counts no wheels
     )
 
 
