@@ -14,7 +14,7 @@ import scipy.linalg
 
 from .model import MODAL_CONDITION_LIMIT, ModalBasis
 
-__all__ = ["discretise_foh", "foh_gains", "propagate", "propagate_modes"]
+__all__ = ["discretise_foh", "foh_gains", "propagate", "propagate_modes", "propagate_linear"]
 
 
 def discretise_foh(state: np.ndarray, state_input: np.ndarray, step: float):
@@ -116,3 +116,18 @@ def propagate_modes(basis: ModalBasis, u: np.ndarray, step: float, initial: np.n
     drive = basis.modal_input  # (8, 2)
     forcing = (u[:-1] @ drive.T) * (g1 - g2) + (u[1:] @ drive.T) * g2  # (n - 1, 8)
     return _modal_recursion(mu, basis.vectors, forcing, np.linalg.solve(basis.vectors, initial.astype(complex)))
+
+
+def propagate_linear(
+    basis: ModalBasis, state: np.ndarray, state_input: np.ndarray, u: np.ndarray, step: float, initial: np.ndarray
+) -> np.ndarray:
+    """States of ``x' = A x + B u`` from ``initial`` for ``u`` linear between samples ``step`` [s] apart.
+
+    Mode by mode (:func:`propagate_modes`) where the eigenvectors are well conditioned
+    (:attr:`ModalBasis.usable`); otherwise (a nearly defective system) by the matrix exponential of
+    the whole state (:func:`discretise_foh`, :func:`propagate`). Used by every linear transient ride.
+    """
+    if basis.usable:
+        return propagate_modes(basis, u, step, initial)
+    transition, g1, g2 = discretise_foh(state, state_input, step)
+    return propagate(transition, u[:-1] @ (g1 - g2).T + u[1:] @ g2.T, initial)

@@ -33,6 +33,7 @@ import numpy as np
 
 from . import presets
 from .parameters import Vehicle
+from .ride.flat_ride import ride_frequency
 
 __all__ = [
     "ANSWER_MIME",
@@ -157,13 +158,10 @@ def _pick(rng: np.random.Generator, low: float, high: float, step: float) -> flo
 MAX_RIDE_FREQUENCY_RATIO = 1.5
 
 
-def _ride_frequency_ratio(mass: float, front_cg_distance: float, front_spring: float, rear_spring: float) -> float:
-    """Larger over smaller ride frequency of the two ends (lever-rule sprung mass per wheel, spring and tyre in series)."""
-    paper = presets.paper()
-    wheelbase = paper.wheelbase
-    rates = [k * paper.front.tire_stiffness / (k + paper.front.tire_stiffness) for k in (front_spring, rear_spring)]
-    masses = [mass * (wheelbase - front_cg_distance) / wheelbase, mass * front_cg_distance / wheelbase]
-    front, rear = (math.sqrt(rate / m) for rate, m in zip(rates, masses, strict=True))
+def _ride_frequency_ratio(values: dict) -> float:
+    """Larger over smaller ride frequency of the two ends of the car ``values`` (:func:`vdm.ride.flat_ride.ride_frequency`)."""
+    car = StudentData(student="-", **values).vehicle
+    front, rear = ride_frequency(car, car.front, car.rear), ride_frequency(car, car.rear, car.front)
     return max(front, rear) / min(front, rear)
 
 
@@ -195,12 +193,7 @@ def student_data(student: str) -> StudentData:
     again = np.random.default_rng(
         int.from_bytes(hashlib.sha256(f"vdm-labs/{student}/springs".encode()).digest()[:8], "big")
     )
-    while (
-        _ride_frequency_ratio(
-            values["mass"], values["front_cg_distance"], values["front_spring"], values["rear_spring"]
-        )
-        > MAX_RIDE_FREQUENCY_RATIO
-    ):
+    while _ride_frequency_ratio(values) > MAX_RIDE_FREQUENCY_RATIO:
         values["front_spring"], values["rear_spring"] = _pick(again, 12e3, 22e3, 500), _pick(again, 12e3, 22e3, 500)
     return StudentData(student=student, **values)
 

@@ -21,7 +21,7 @@ import math
 
 import numpy as np
 
-from .discrete import discretise_foh, propagate, propagate_modes
+from .discrete import propagate_linear
 from .frequency import excitation_vector
 from .model import coordinate_transfer, matrices
 from .modes import modal_analysis
@@ -283,11 +283,7 @@ def simulate(
         states = integrate(vehicle, u, dt, initial, controller)
         rates, forces = ride_outputs(vehicle, states, u, controller)
         return _response(vehicle, road, speed, time, dt, u, states, rates, _nonlinear_signals(vehicle, forces))
-    if mats.modal_basis.usable:
-        states = propagate_modes(mats.modal_basis, u, dt, initial)
-    else:  # a nearly defective system: the matrix exponential of the whole state
-        transition, g1, g2 = discretise_foh(mats.state, mats.input, dt)
-        states = propagate(transition, u[:-1] @ (g1 - g2).T + u[1:] @ g2.T, initial)
+    states = propagate_linear(mats.modal_basis, mats.state, mats.input, u, dt, initial)
     return _response(vehicle, road, speed, time, dt, u, states, states @ mats.state.T + u @ mats.input.T)
 
 

@@ -17,6 +17,7 @@ import dataclasses
 import numpy as np
 import scipy.optimize
 
+from ..modes import _real_shape  # the half car's: the complex shape turned real, dominant entry +1
 from .description import ModelDescription
 
 __all__ = ["Modes", "modes_of"]
@@ -66,12 +67,6 @@ def _roots_of_modes(eigenvalues: np.ndarray, scale: float) -> list[tuple[int, co
     )
     pairs = [(real[i], eigenvalues[real[i]], eigenvalues[real[i + 1]]) for i in range(0, len(real) - 1, 2)]
     return complex_roots + pairs
-
-
-def _real_shape(vector: np.ndarray, mass_diagonal: np.ndarray) -> np.ndarray:
-    """The complex shape turned so its largest mass-weighted entry is real and +1, then its real part."""
-    dominant = int(np.argmax(np.abs(vector) * np.sqrt(mass_diagonal)))
-    return np.real(vector / vector[dominant])
 
 
 def modes_of(description: ModelDescription) -> Modes:

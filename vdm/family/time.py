@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from ..discrete import discretise_foh, propagate, propagate_modes
+from ..discrete import propagate_linear
 from ..roads import Road
 from ..time_response import _check_rate as check_rate
 from ..tracks import TwoTrack
@@ -99,12 +99,7 @@ def simulate_description(description: ModelDescription, road, speed, duration, d
     u = contact_inputs(description, road, speed, time)
     n = description.size
     initial = np.concatenate([np.linalg.solve(description.stiffness, description.input_stiffness @ u[0]), np.zeros(n)])
-    basis = description.modal_basis
-    if basis.usable:
-        states = propagate_modes(basis, u, step, initial)
-    else:  # nearly defective: the matrix exponential of the whole state
-        transition, g1, g2 = discretise_foh(description.state, description.state_input, step)
-        states = propagate(transition, u[:-1] @ (g1 - g2).T + u[1:] @ g2.T, initial)
+    states = propagate_linear(description.modal_basis, description.state, description.state_input, u, step, initial)
     rates = states @ description.state.T + u @ description.state_input.T
     u_dot = np.gradient(u, step, axis=0) if time.size > 1 else np.zeros_like(u)
     return FamilyTimeResponse(description, time, states[:, :n], states[:, n:], rates[:, n:], u, u_dot)
